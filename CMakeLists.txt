@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(particula VERSION 0.1.0 DESCRIPTION "Particle methods for partial differential equations"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PARTICULA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PARTICULA_BUILD_BENCH "Build the Google Benchmark programs in bench/" OFF)
+option(PARTICULA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(particula_module)
+
+find_package(PkgConfig REQUIRED)
+find_package(toml11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+
+# Version and git revision, recorded in run.json and the snapshots.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+                OUTPUT_VARIABLE PARTICULA_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT PARTICULA_GIT_REVISION)
+  set(PARTICULA_GIT_REVISION "unknown")
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps/particula)
+
+if(PARTICULA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(PARTICULA_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,56 @@
+# Helpers shared by every target: warnings, sanitizers, modules and tests.
+
+function(particula_target_options target)
+  target_compile_options(${target} PRIVATE
+    $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wconversion -Wshadow>)
+  if(PARTICULA_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# particula_add_module(NAME <module> [DIR <dir below src/>] DEPENDS <targets...>)
+# One static library per module, built from every .cpp file in src/<dir>; its public
+# headers are include/particula/<dir>/.  The target is particula_<module>, aliased
+# particula::<module>.
+function(particula_add_module)
+  cmake_parse_arguments(ARG "" "NAME;DIR" "DEPENDS" ${ARGN})
+  if(NOT ARG_DIR)
+    set(ARG_DIR ${ARG_NAME})
+  endif()
+  file(GLOB sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/${ARG_DIR}/*.cpp")
+  set(target particula_${ARG_NAME})
+  add_library(${target} STATIC ${sources})
+  add_library(particula::${ARG_NAME} ALIAS ${target})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+  target_link_libraries(${target} PUBLIC ${ARG_DEPENDS})
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  particula_target_options(${target})
+endfunction()
+
+# particula_add_tests(LABEL <label> DEPENDS <targets...>)
+# Every .cpp file in the calling directory becomes one GoogleTest executable, named after
+# its path below tests/, whose tests carry LABEL for ctest -L.
+function(particula_add_tests)
+  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "DEPENDS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 600)
+  endif()
+  file(GLOB files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+  file(RELATIVE_PATH rel "${PROJECT_SOURCE_DIR}/tests" "${CMAKE_CURRENT_SOURCE_DIR}")
+  string(REPLACE "/" "_" prefix "${rel}")
+  foreach(file ${files})
+    get_filename_component(stem ${file} NAME_WE)
+    set(target ${prefix}_${stem})
+    add_executable(${target} ${file})
+    target_link_libraries(${target} PRIVATE ${ARG_DEPENDS} GTest::gtest_main)
+    target_compile_definitions(${target} PRIVATE
+      PARTICULA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    particula_target_options(${target})
+    gtest_discover_tests(${target}
+      TEST_PREFIX "${prefix}."
+      PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT}
+      DISCOVERY_TIMEOUT 60)
+  endforeach()
+endfunction()

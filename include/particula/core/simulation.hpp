@@ -1,0 +1,48 @@
+#pragma once
+// The one runtime interface between a method and the driver: one virtual call per step.
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "particula/core/snapshot.hpp"
+#include "particula/core/types.hpp"
+
+namespace particula {
+
+/// Error norms of one field against its exact solution at the current time.  Each method
+/// documents its norm (for particle methods: sums weighted by the particle's share of the
+/// domain, so that L1 approximates the integral norm).
+struct FieldError {
+    std::string field;
+    Real l1 = 0;
+    Real l2 = 0;
+    Real linf = 0;
+};
+
+/// A conserved or monitored total, e.g. {"mass", 6.28}.
+using Total = std::pair<std::string, Real>;
+
+class Simulation {
+public:
+    virtual ~Simulation() = default;
+
+    virtual int dimension() const = 0;
+    virtual Real time() const = 0;
+    virtual std::size_t particle_count() const = 0;
+
+    /// Advance by one step (or one event) without passing t_stop; returns the time advanced.
+    /// A non-finite value throws RunError naming the particle, field and time.
+    virtual Real step(Real t_stop) = 0;
+
+    /// The state at the current time, for output.
+    virtual Snapshot snapshot() const = 0;
+
+    /// Totals for diagnostics.csv: mass, momentum, energy where defined.
+    virtual std::vector<Total> totals() const = 0;
+
+    /// Errors against the exact solution at the current time; empty where none is known.
+    virtual std::vector<FieldError> errors() const { return {}; }
+};
+
+} // namespace particula

@@ -1,0 +1,10 @@
+# tests/<label>/<module>/: every directory with a CMakeLists.txt holds one module's tests,
+# labelled unit, verification or slow for ctest -L.
+foreach(label unit verification slow)
+  file(GLOB dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/${label}/*")
+  foreach(d ${dirs})
+    if(IS_DIRECTORY "${d}" AND EXISTS "${d}/CMakeLists.txt")
+      add_subdirectory("${d}")
+    endif()
+  endforeach()
+endforeach()
