@@ -20,6 +20,15 @@ function(particula_add_module)
   endif()
   file(GLOB sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/${ARG_DIR}/*.cpp")
   set(target particula_${ARG_NAME})
+  if(NOT sources)
+    # A header-only module.
+    add_library(${target} INTERFACE)
+    add_library(particula::${ARG_NAME} ALIAS ${target})
+    target_include_directories(${target} INTERFACE
+      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+    target_link_libraries(${target} INTERFACE ${ARG_DEPENDS})
+    return()
+  endif()
   add_library(${target} STATIC ${sources})
   add_library(particula::${ARG_NAME} ALIAS ${target})
   target_include_directories(${target} PUBLIC

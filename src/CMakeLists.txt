@@ -1,15 +1,16 @@
 # Modules, lowest level first.  A module depends only on the ones above it; a method never
-# depends on another method.
+# depends on another method.  Each module directory holds a one-line CMakeLists.txt calling
+# particula_add_module().
 particula_add_module(NAME core DEPENDS fmt::fmt)
 particula_add_module(NAME expr DEPENDS particula::core)
 
-foreach(m exact kernels neighbours mls io)
+foreach(m integrators flux exact kernels neighbours mls io)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt")
     add_subdirectory(${m})
   endif()
 endforeach()
 
-foreach(m characteristics conservation_law shallow_water sph)
+foreach(m characteristics conservation_law finite_volume shallow_water sph)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/methods/${m}/CMakeLists.txt")
     add_subdirectory(methods/${m})
   endif()
