@@ -1,0 +1,1 @@
+particula_add_module(NAME integrators DEPENDS particula::core)
