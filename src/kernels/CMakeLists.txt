@@ -1,0 +1,1 @@
+particula_add_module(NAME kernels DEPENDS particula::core)
