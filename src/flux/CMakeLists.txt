@@ -1,0 +1,1 @@
+particula_add_module(NAME flux DEPENDS particula::core particula::expr)
