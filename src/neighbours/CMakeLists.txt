@@ -1,0 +1,1 @@
+particula_add_module(NAME neighbours DEPENDS particula::core)
