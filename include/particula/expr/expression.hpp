@@ -43,6 +43,8 @@ public:
 
     /// True if the expression does not use variable `k`.
     bool independent_of(std::size_t k) const;
+    /// True if the expression uses none of its variables (after folding constants).
+    bool is_constant() const;
 
     const std::string &text() const;
     const std::vector<std::string> &variables() const;
