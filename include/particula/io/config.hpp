@@ -78,6 +78,9 @@ public:
     /// Throw InputError for the first key that was given but never read.
     void check_all_used() const;
 
+    /// The value a getter read for `key` (given or default), if it was read and is a number.
+    std::optional<Real> resolved_real(std::string_view key) const;
+
     /// The resolved configuration (every key read, defaults included) as TOML text.
     std::string resolved_toml() const;
 

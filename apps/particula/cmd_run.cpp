@@ -1,0 +1,39 @@
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "particula/io/config.hpp"
+#include "particula/run/progress.hpp"
+#include "particula/run/runner.hpp"
+
+namespace particula::cli {
+
+int cmd_run(const CaseOptions &opt, bool plot, const std::atomic<bool> &stop) {
+    const auto file = resolve_case(opt.case_or_file);
+    // Everything is validated before anything is written.
+    run::PreparedRun prepared = run::prepare(io::Config::from_file(file, opt.overrides));
+    const std::filesystem::path out =
+        opt.output.empty() ? std::filesystem::path("runs") / prepared.config.name()
+                           : std::filesystem::path(opt.output);
+    run::check_output_dir(out);
+    fmt::print(stderr, "particula: {} ({}, {} particles) -> {}\n", prepared.config.name(),
+               prepared.method, prepared.sim->particle_count(), out.string());
+    run::RunOptions options;
+    options.output_dir = out;
+    options.threads = opt.threads;
+    options.stop = &stop;
+    const run::RunSummary summary = run::execute(prepared, options);
+    if (summary.interrupted) {
+        fmt::print(stderr, "particula: interrupted at t = {:.6g}; the state reached is in {}\n",
+                   summary.outputs.back().time, out.string());
+        return 130;
+    }
+    fmt::print(stderr, "particula: {} steps in {}; {} snapshots in {}\n", summary.steps,
+               run::format_duration(summary.wall_seconds), summary.outputs.size(), out.string());
+    for (const auto &e : summary.outputs.back().errors)
+        fmt::print(stderr, "  {} at t = {:.6g}: L1 {:.3e}  L2 {:.3e}  Linf {:.3e}\n", e.field,
+                   summary.outputs.back().time, e.l1, e.l2, e.linf);
+    if (plot) return plot_run_directory(out);
+    return 0;
+}
+
+} // namespace particula::cli

@@ -1,0 +1,30 @@
+#pragma once
+// The subcommands of the particula program, one file each.
+#include <atomic>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace particula::cli {
+
+/// Options shared by the commands that run a case.
+struct CaseOptions {
+    std::string case_or_file;
+    std::vector<std::string> overrides; ///< --set section.key=value
+    std::string output;                 ///< --output DIR
+    int threads = 0;                    ///< --threads N
+};
+
+/// A built-in case name or a path to a TOML file; InputError if neither exists.
+std::filesystem::path resolve_case(const std::string &case_or_file);
+
+/// Run the plot script over a run directory; returns its exit status.
+int plot_run_directory(const std::filesystem::path &dir);
+
+int cmd_list();
+int cmd_run(const CaseOptions &opt, bool plot, const std::atomic<bool> &stop);
+int cmd_verify(const CaseOptions &opt);
+int cmd_convergence(const CaseOptions &opt, int levels);
+int cmd_plot(const std::string &run_dir);
+
+} // namespace particula::cli

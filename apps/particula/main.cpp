@@ -1,0 +1,97 @@
+// particula: particle methods for partial differential equations.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "commands.hpp"
+#include "particula/core/error.hpp"
+#include "particula/run/build_info.hpp"
+
+namespace {
+
+// The one piece of global state: a signal handler can only talk through a global flag.
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+void add_case_options(CLI::App *cmd, particula::cli::CaseOptions &opt, bool output = true) {
+    cmd->add_option("case", opt.case_or_file, "built-in case name (see 'particula list') or TOML file")
+        ->required();
+    cmd->add_option("--set", opt.overrides,
+                    "override a key of the case file: section.key=value (repeatable)")
+        ->type_name("KEY=VALUE")
+        ->take_all();
+    if (output) cmd->add_option("--output,-o", opt.output, "output directory (default runs/CASE)");
+    cmd->add_option("--threads,-j", opt.threads, "OpenMP threads (default: all cores)")
+        ->check(CLI::PositiveNumber);
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+    using namespace particula;
+    CLI::App app{"particula: particle methods for partial differential equations\n"
+                 "(characteristic particles, conservative particles for scalar conservation laws,\n"
+                 "shallow water with moving least squares, smoothed particle hydrodynamics)"};
+    app.set_version_flag("--version", fmt::format("particula {} ({}, {})", run::version(),
+                                                  run::git_revision(), run::compiler()));
+    app.require_subcommand(1);
+
+    cli::CaseOptions opt;
+    bool plot = false;
+    int levels = 4;
+    std::string run_dir;
+
+    app.add_subcommand("list", "list the built-in cases and the methods");
+    auto *run_cmd = app.add_subcommand("run", "run a case and write its run directory");
+    add_case_options(run_cmd, opt);
+    run_cmd->add_flag("--plot", plot, "plot the snapshots against the exact solution at the end");
+    auto *verify_cmd =
+        app.add_subcommand("verify", "run a case and print its errors against the exact solution");
+    add_case_options(verify_cmd, opt);
+    auto *conv_cmd = app.add_subcommand(
+        "convergence", "run a case at several resolutions and report the observed orders");
+    add_case_options(conv_cmd, opt);
+    conv_cmd->add_option("--levels,-l", levels, "number of resolutions (particles doubled each)")
+        ->check(CLI::Range(2, 12));
+    auto *plot_cmd = app.add_subcommand("plot", "plot the snapshots of a run directory (PNG)");
+    plot_cmd->add_option("run_dir", run_dir, "run directory")->required();
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp &e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp &e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion &e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError &e) {
+        fmt::print(stderr, "particula: error: {}\nRun 'particula --help' for usage.\n", e.what());
+        return 2;
+    }
+
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    if (opt.threads > 0) omp_set_num_threads(opt.threads);
+    try {
+        if (app.got_subcommand("list")) return cli::cmd_list();
+        if (app.got_subcommand(run_cmd)) return cli::cmd_run(opt, plot, g_stop);
+        if (app.got_subcommand(verify_cmd)) return cli::cmd_verify(opt);
+        if (app.got_subcommand(conv_cmd)) return cli::cmd_convergence(opt, levels);
+        if (app.got_subcommand(plot_cmd)) return cli::cmd_plot(run_dir);
+    } catch (const InputError &e) {
+        fmt::print(stderr, "particula: error: {}\n", e.what());
+        return 2;
+    } catch (const RunError &e) {
+        fmt::print(stderr, "particula: the run failed: {}\n", e.what());
+        return 3;
+    } catch (const Error &e) {
+        fmt::print(stderr, "particula: error: {}\n", e.what());
+        return 1;
+    }
+    return 0;
+}

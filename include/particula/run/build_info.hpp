@@ -1,0 +1,16 @@
+#pragma once
+// What the program knows about its own build: recorded in run.json and in snapshots.
+#include <filesystem>
+#include <string>
+
+namespace particula::run {
+
+std::string version();
+std::string git_revision();
+std::string compiler();
+/// Built-in cases: $PARTICULA_CASES_DIR, else the source tree's cases/, else ../share/particula/cases.
+std::filesystem::path cases_dir();
+/// Plot scripts: $PARTICULA_PYTHON_DIR, else the source tree's python/.
+std::filesystem::path python_dir();
+
+} // namespace particula::run

@@ -1,0 +1,63 @@
+#pragma once
+// The driver: case file -> validated configuration -> simulation -> stepping loop -> outputs.
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "particula/core/simulation.hpp"
+#include "particula/io/config.hpp"
+
+namespace particula::run {
+
+/// A case read and validated, its simulation built; nothing written yet.
+struct PreparedRun {
+    io::Config config;
+    std::unique_ptr<Simulation> sim;
+    std::string method;
+    std::string description;
+    Real t_end = 0;
+    std::vector<Real> output_times; ///< increasing, the last one is t_end
+    bool output_initial = true;
+    std::int64_t diagnostics_every = 0; ///< 0: a diagnostics row at output times only
+    bool write_csv = true;
+    bool write_vtk = false;
+};
+
+/// Read the driver's keys (method, description, time.end, output.*), build the method and reject
+/// unknown keys.  Throws InputError.
+PreparedRun prepare(io::Config config);
+
+struct RunOptions {
+    std::filesystem::path output_dir; ///< empty: write nothing
+    bool progress = true;
+    int threads = 0;                          ///< recorded in run.json (0: OpenMP's default)
+    const std::atomic<bool> *stop = nullptr; ///< set by a signal handler: stop cleanly
+};
+
+struct OutputRecord {
+    std::size_t index = 0;
+    Real time = 0;
+    std::size_t step = 0;
+    std::vector<Total> totals;
+    std::vector<FieldError> errors;
+};
+
+struct RunSummary {
+    std::size_t steps = 0;
+    double wall_seconds = 0;
+    std::size_t particles = 0;
+    bool interrupted = false;
+    std::vector<OutputRecord> outputs;
+};
+
+/// Run to the end; writes the run directory if options.output_dir is set.  A RunError from the
+/// method is rethrown after a last snapshot and run.json (status "failed") have been written.
+RunSummary execute(PreparedRun &run, const RunOptions &options);
+
+/// Make sure `dir` can be created and written before anything runs (InputError otherwise).
+void check_output_dir(const std::filesystem::path &dir);
+
+} // namespace particula::run

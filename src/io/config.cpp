@@ -1,0 +1,402 @@
+#include "particula/io/config.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml.hpp>
+
+namespace particula::io {
+
+namespace {
+
+using Value = toml::basic_value<toml::discard_comments, std::map, std::vector>;
+
+std::vector<std::string> split_key(std::string_view key) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t dot = key.find('.', start);
+        parts.emplace_back(key.substr(start, dot == std::string_view::npos ? key.size() - start
+                                                                             : dot - start));
+        if (dot == std::string_view::npos) break;
+        start = dot + 1;
+    }
+    return parts;
+}
+
+std::string type_name(const Value &v) {
+    switch (v.type()) {
+    case toml::value_t::boolean: return "a boolean";
+    case toml::value_t::integer: return "an integer";
+    case toml::value_t::floating: return "a number";
+    case toml::value_t::string: return "a string";
+    case toml::value_t::array: return "an array";
+    case toml::value_t::table: return "a table";
+    default: return "a date or time";
+    }
+}
+
+std::string format_real(Real v) { return fmt::format("{}", v); }
+
+} // namespace
+
+bool Bounds::contains(Real v) const {
+    if (std::isnan(v)) return false;
+    if (lo_open ? !(v > lo) : !(v >= lo)) return false;
+    if (hi_open ? !(v < hi) : !(v <= hi)) return false;
+    return true;
+}
+
+std::string Bounds::describe() const {
+    const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+    if (has_lo && has_hi)
+        return fmt::format("in {}{}, {}{}", lo_open ? "(" : "[", format_real(lo), format_real(hi),
+                           hi_open ? ")" : "]");
+    if (has_lo) return fmt::format("{} {}", lo_open ? ">" : ">=", format_real(lo));
+    if (has_hi) return fmt::format("{} {}", hi_open ? "<" : "<=", format_real(hi));
+    return "a finite number";
+}
+
+struct Config::Impl {
+    std::string source;
+    std::string name;
+    Value root = Value(toml::table{});
+    Value resolved = Value(toml::table{});
+    std::set<std::string> used;
+    std::map<std::string, std::string> overrides; ///< key -> the --set text that gave it
+
+    const Value *find(std::string_view key) const {
+        const Value *v = &root;
+        for (const auto &part : split_key(key)) {
+            if (!v->is_table()) return nullptr;
+            const auto &t = v->as_table();
+            auto it = t.find(part);
+            if (it == t.end()) return nullptr;
+            v = &it->second;
+        }
+        return v;
+    }
+
+    std::string where(std::string_view key) const {
+        auto ov = overrides.find(std::string(key));
+        if (ov != overrides.end()) return fmt::format("--set {}", ov->second);
+        if (const Value *v = find(key)) {
+            const auto loc = v->location();
+            if (loc.line() > 0 && loc.file_name() != "unknown file")
+                return fmt::format("{}:{}", source, loc.line());
+        }
+        return source;
+    }
+
+    [[noreturn]] void fail(std::string_view key, std::string_view message) const {
+        throw InputError(fmt::format("{}: key '{}': {}", where(key), key, message));
+    }
+
+    void record(std::string_view key, Value v) {
+        used.insert(std::string(key));
+        Value *t = &resolved;
+        const auto parts = split_key(key);
+        for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+            auto &table = t->as_table();
+            auto it = table.find(parts[i]);
+            if (it == table.end() || !it->second.is_table())
+                it = table.insert_or_assign(parts[i], Value(toml::table{})).first;
+            t = &it->second;
+        }
+        t->as_table().insert_or_assign(parts.back(), std::move(v));
+    }
+
+    void set(const std::vector<std::string> &parts, Value v, const std::string &text) {
+        Value *t = &root;
+        for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+            auto &table = t->as_table();
+            auto it = table.find(parts[i]);
+            if (it == table.end()) it = table.emplace(parts[i], Value(toml::table{})).first;
+            if (!it->second.is_table())
+                throw InputError(fmt::format("--set {}: '{}' is not a table in {}", text,
+                                             parts[i], source));
+            t = &it->second;
+        }
+        t->as_table().insert_or_assign(parts.back(), std::move(v));
+    }
+
+    void apply_override(const std::string &text) {
+        const auto eq = text.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw InputError(fmt::format("--set {}: expected section.key=value", text));
+        std::string key = text.substr(0, eq);
+        std::string value = text.substr(eq + 1);
+        while (!key.empty() && key.back() == ' ') key.pop_back();
+        for (const auto &part : split_key(key))
+            if (part.empty()) throw InputError(fmt::format("--set {}: empty key component", text));
+        Value v;
+        try {
+            std::istringstream in("v = " + value);
+            auto parsed = toml::parse<toml::discard_comments, std::map, std::vector>(in, "--set");
+            v = parsed.as_table().at("v");
+        } catch (const std::exception &) {
+            v = Value(value); // a bare word: take it as a string
+        }
+        set(split_key(key), std::move(v), text);
+        overrides[key] = text;
+    }
+
+    void collect_unused(const Value &v, const std::string &prefix,
+                        std::vector<std::string> &out) const {
+        if (v.is_table() && (prefix.empty() || !used.count(prefix))) {
+            for (const auto &[k, child] : v.as_table())
+                collect_unused(child, prefix.empty() ? k : prefix + "." + k, out);
+            return;
+        }
+        if (!used.count(prefix)) out.push_back(prefix);
+    }
+};
+
+Config::Config() : m_impl(std::make_unique<Impl>()) {}
+Config::Config(Config &&) noexcept = default;
+Config &Config::operator=(Config &&) noexcept = default;
+Config::~Config() = default;
+
+Config Config::from_file(const std::filesystem::path &file,
+                         const std::vector<std::string> &overrides) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot open the case file", file.string()));
+    std::ostringstream text;
+    text << in.rdbuf();
+    Config c = from_string(text.str(), file.string(), overrides);
+    c.m_impl->name = file.stem().string();
+    return c;
+}
+
+Config Config::from_string(std::string_view toml_text, std::string source_name,
+                           const std::vector<std::string> &overrides) {
+    Config c;
+    c.m_impl->source = source_name;
+    c.m_impl->name = std::filesystem::path(source_name).stem().string();
+    try {
+        std::istringstream in{std::string(toml_text)};
+        c.m_impl->root =
+            toml::parse<toml::discard_comments, std::map, std::vector>(in, source_name);
+    } catch (const toml::syntax_error &e) {
+        // toml11's message spans several lines; keep its first line and the location.
+        std::string msg = e.what();
+        std::string first = msg.substr(0, msg.find('\n'));
+        const auto loc = e.location();
+        throw InputError(fmt::format("{}:{}: not valid TOML: {}", source_name, loc.line(),
+                                     first.substr(first.find(']') == std::string::npos
+                                                      ? 0
+                                                      : first.find(']') + 1)));
+    } catch (const std::exception &e) {
+        throw InputError(fmt::format("{}: not valid TOML: {}", source_name, e.what()));
+    }
+    for (const auto &o : overrides) c.m_impl->apply_override(o);
+    return c;
+}
+
+const std::string &Config::name() const { return m_impl->name; }
+const std::string &Config::source() const { return m_impl->source; }
+
+bool Config::has(std::string_view key) const { return m_impl->find(key) != nullptr; }
+
+void Config::fail(std::string_view key, std::string_view message) const {
+    m_impl->fail(key, message);
+}
+
+namespace {
+
+Real to_real(const Config &cfg, std::string_view key, const Value &v) {
+    if (v.is_floating()) return v.as_floating();
+    if (v.is_integer()) return static_cast<Real>(v.as_integer());
+    if (v.is_string()) {
+        try {
+            return expr::evaluate_constant(v.as_string().str);
+        } catch (const expr::ExpressionError &e) {
+            cfg.fail(key, fmt::format("not a number or constant expression: {}", e.what()));
+        }
+    }
+    cfg.fail(key, fmt::format("expected a number, got {}", type_name(v)));
+}
+
+} // namespace
+
+Real Config::real(std::string_view key, std::optional<Real> def, Bounds bounds) {
+    const Value *v = m_impl->find(key);
+    if (!v) {
+        if (!def)
+            throw InputError(fmt::format("{}: missing required key '{}' (a number {})",
+                                         m_impl->source, key, bounds.describe()));
+        m_impl->record(key, Value(*def));
+        return *def;
+    }
+    const Real r = to_real(*this, key, *v);
+    if (!std::isfinite(r) || !bounds.contains(r))
+        fail(key, fmt::format("{} is not allowed: must be {}", format_real(r), bounds.describe()));
+    m_impl->record(key, *v);
+    return r;
+}
+
+std::int64_t Config::integer(std::string_view key, std::optional<std::int64_t> def,
+                             Bounds bounds) {
+    const Value *v = m_impl->find(key);
+    if (!v) {
+        if (!def)
+            throw InputError(fmt::format("{}: missing required key '{}' (an integer {})",
+                                         m_impl->source, key, bounds.describe()));
+        m_impl->record(key, Value(*def));
+        return *def;
+    }
+    std::int64_t i = 0;
+    if (v->is_integer()) i = v->as_integer();
+    else if (v->is_floating() && std::floor(v->as_floating()) == v->as_floating() &&
+             std::abs(v->as_floating()) < 9e15)
+        i = static_cast<std::int64_t>(v->as_floating());
+    else fail(key, fmt::format("expected an integer, got {}", type_name(*v)));
+    if (!bounds.contains(static_cast<Real>(i)))
+        fail(key, fmt::format("{} is not allowed: must be {}", i, bounds.describe()));
+    m_impl->record(key, Value(i));
+    return i;
+}
+
+bool Config::boolean(std::string_view key, std::optional<bool> def) {
+    const Value *v = m_impl->find(key);
+    if (!v) {
+        if (!def)
+            throw InputError(fmt::format("{}: missing required key '{}' (true or false)",
+                                         m_impl->source, key));
+        m_impl->record(key, Value(*def));
+        return *def;
+    }
+    if (!v->is_boolean())
+        fail(key, fmt::format("expected true or false, got {}", type_name(*v)));
+    m_impl->record(key, *v);
+    return v->as_boolean();
+}
+
+std::string Config::string(std::string_view key, std::optional<std::string> def) {
+    const Value *v = m_impl->find(key);
+    if (!v) {
+        if (!def)
+            throw InputError(
+                fmt::format("{}: missing required key '{}' (a string)", m_impl->source, key));
+        m_impl->record(key, Value(*def));
+        return *def;
+    }
+    if (!v->is_string()) fail(key, fmt::format("expected a string, got {}", type_name(*v)));
+    m_impl->record(key, *v);
+    return v->as_string().str;
+}
+
+std::string Config::choice(std::string_view key, const std::vector<std::string> &allowed,
+                           std::optional<std::string> def) {
+    std::string list;
+    for (const auto &a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+    const Value *v = m_impl->find(key);
+    if (!v && !def)
+        throw InputError(
+            fmt::format("{}: missing required key '{}' (one of {})", m_impl->source, key, list));
+    const std::string s = string(key, def);
+    for (const auto &a : allowed)
+        if (a == s) return s;
+    fail(key, fmt::format("\"{}\" is not allowed: must be one of {}", s, list));
+}
+
+std::vector<Real> Config::reals(std::string_view key, std::optional<std::vector<Real>> def,
+                                Bounds bounds) {
+    const Value *v = m_impl->find(key);
+    if (!v) {
+        if (!def)
+            throw InputError(fmt::format("{}: missing required key '{}' (a list of numbers)",
+                                         m_impl->source, key));
+        toml::array arr;
+        for (Real r : *def) arr.push_back(r);
+        m_impl->record(key, Value(arr));
+        return *def;
+    }
+    std::vector<Real> out;
+    if (v->is_array()) {
+        for (const auto &item : v->as_array()) out.push_back(to_real(*this, key, item));
+    } else {
+        out.push_back(to_real(*this, key, *v)); // a single number is a list of one
+    }
+    for (Real r : out)
+        if (!std::isfinite(r) || !bounds.contains(r))
+            fail(key, fmt::format("{} is not allowed: every value must be {}", format_real(r),
+                                  bounds.describe()));
+    m_impl->record(key, *v);
+    return out;
+}
+
+expr::Expression Config::expression(std::string_view key, const std::vector<std::string> &variables,
+                                    std::optional<std::string> def) {
+    const Value *v = m_impl->find(key);
+    std::string text;
+    if (!v) {
+        if (!def)
+            throw InputError(fmt::format("{}: missing required key '{}' (an expression in {})",
+                                         m_impl->source, key, fmt::join(variables, ", ")));
+        text = *def;
+        m_impl->record(key, Value(text));
+    } else {
+        if (v->is_string()) text = v->as_string().str;
+        else if (v->is_floating()) text = fmt::format("{}", v->as_floating());
+        else if (v->is_integer()) text = fmt::format("{}", v->as_integer());
+        else fail(key, fmt::format("expected an expression string, got {}", type_name(*v)));
+        m_impl->record(key, *v);
+    }
+    try {
+        return expr::Expression::parse(text, variables);
+    } catch (const expr::ExpressionError &e) {
+        fail(key, e.what());
+    }
+}
+
+void Config::check_all_used() const {
+    std::vector<std::string> unused;
+    m_impl->collect_unused(m_impl->root, "", unused);
+    if (unused.empty()) return;
+    const std::string &key = unused.front();
+    // Name the keys that are read in the same section, to help with typos.
+    const auto dot = key.rfind('.');
+    const std::string section = dot == std::string::npos ? "" : key.substr(0, dot + 1);
+    std::string known;
+    for (const auto &u : m_impl->used)
+        if (u.rfind(section, 0) == 0 && u.find('.', section.size()) == std::string::npos)
+            known += (known.empty() ? "" : ", ") + u.substr(section.size());
+    m_impl->fail(key, fmt::format("unknown key{}", known.empty()
+                                                       ? std::string()
+                                                       : " (known here: " + known + ")"));
+}
+
+std::optional<Real> Config::resolved_real(std::string_view key) const {
+    const Value *v = &m_impl->resolved;
+    for (const auto &part : split_key(key)) {
+        if (!v->is_table()) return std::nullopt;
+        auto it = v->as_table().find(part);
+        if (it == v->as_table().end()) return std::nullopt;
+        v = &it->second;
+    }
+    if (v->is_floating()) return v->as_floating();
+    if (v->is_integer()) return static_cast<Real>(v->as_integer());
+    if (v->is_string()) {
+        try {
+            return expr::evaluate_constant(v->as_string().str);
+        } catch (const expr::ExpressionError &) {
+            return std::nullopt;
+        }
+    }
+    return std::nullopt;
+}
+
+std::string Config::resolved_toml() const {
+    std::ostringstream out;
+    out << "# Resolved configuration of " << m_impl->source
+        << ": every key the run read, defaults included.\n";
+    out << toml::format(m_impl->resolved, 100);
+    return out.str();
+}
+
+} // namespace particula::io

@@ -1,0 +1,98 @@
+#include "particula/io/vtk.hpp"
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "particula/core/error.hpp"
+#include "particula/io/atomic_file.hpp"
+
+namespace particula::io {
+
+namespace {
+
+std::string vtk_name(const std::string &hdf5_name) {
+    static const std::map<std::string, std::string> names = {
+        {"Densities", "Density"},       {"Masses", "Mass"},
+        {"SmoothingLengths", "SmoothingLength"}, {"InternalEnergies", "InternalEnergy"},
+        {"Pressures", "Pressure"},     {"Heights", "Height"},
+        {"Values", "Value"}};
+    auto it = names.find(hdf5_name);
+    return it == names.end() ? hdf5_name : it->second;
+}
+
+struct Block {
+    std::string xml;
+    std::string bytes;
+};
+
+template <class T> std::string raw(const T *data, std::size_t count) {
+    const std::uint64_t size = sizeof(T) * count;
+    std::string out(sizeof size + size, '\0');
+    std::memcpy(out.data(), &size, sizeof size);
+    if (size) std::memcpy(out.data() + sizeof size, data, size);
+    return out;
+}
+
+} // namespace
+
+void write_snapshot_vtu(const std::filesystem::path &file, const Snapshot &s) {
+    const std::size_t n = s.size();
+    std::vector<Block> point_data;
+    std::string appended;
+    auto add = [&](std::string &xml, const std::string &type, const std::string &name,
+                   int components, std::string bytes) {
+        xml += fmt::format("<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" "
+                           "format=\"appended\" offset=\"{}\"/>\n",
+                           type, name, components, appended.size());
+        appended += bytes;
+    };
+    std::string pd = "<PointData>\n";
+    for (const auto &f : s.fields) add(pd, "Float64", vtk_name(f.hdf5_name), 1, raw(f.values.data(), n));
+    if (!s.velocities.empty())
+        add(pd, "Float64", "Velocity", 3, raw(s.velocities.empty() ? nullptr : s.velocities[0].data(), 3 * n));
+    std::vector<std::int64_t> ids(s.ids.begin(), s.ids.end());
+    add(pd, "Int64", "ParticleID", 1, raw(ids.data(), n));
+    pd += "</PointData>\n";
+    std::string pts = "<Points>\n";
+    add(pts, "Float64", "Coordinates", 3, raw(s.coordinates.empty() ? nullptr : s.coordinates[0].data(), 3 * n));
+    pts += "</Points>\n";
+    std::vector<std::int64_t> conn(n), offs(n);
+    std::vector<std::uint8_t> types(n, 1); // VTK_VERTEX
+    for (std::size_t i = 0; i < n; ++i) {
+        conn[i] = static_cast<std::int64_t>(i);
+        offs[i] = static_cast<std::int64_t>(i + 1);
+    }
+    std::string cells = "<Cells>\n";
+    add(cells, "Int64", "connectivity", 1, raw(conn.data(), n));
+    add(cells, "Int64", "offsets", 1, raw(offs.data(), n));
+    add(cells, "UInt8", "types", 1, raw(types.data(), n));
+    cells += "</Cells>\n";
+    std::string text = fmt::format(
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+        "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n"
+        "<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+        "format=\"ascii\">{:.17g}</DataArray></FieldData>\n"
+        "<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n{}{}{}</Piece>\n</UnstructuredGrid>\n"
+        "<AppendedData encoding=\"raw\">\n_",
+        s.time, n, n, pd, pts, cells);
+    text += appended;
+    text += "\n</AppendedData>\n</VTKFile>\n";
+    write_text_atomically(file, text);
+}
+
+void write_pvd(const std::filesystem::path &file,
+               const std::vector<std::pair<Real, std::string>> &entries) {
+    std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
+                       "<Collection>\n";
+    for (const auto &[t, name] : entries)
+        text += fmt::format("<DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t,
+                            name);
+    text += "</Collection>\n</VTKFile>\n";
+    write_text_atomically(file, text);
+}
+
+} // namespace particula::io

@@ -1,0 +1,44 @@
+#include "particula/run/build_info.hpp"
+
+#include <cstdlib>
+
+#include <fmt/format.h>
+
+namespace particula::run {
+
+std::string version() { return PARTICULA_VERSION; }
+std::string git_revision() { return PARTICULA_GIT_REVISION; }
+
+std::string compiler() {
+#if defined(__clang__)
+    return fmt::format("clang {}.{}.{}", __clang_major__, __clang_minor__, __clang_patchlevel__);
+#elif defined(__GNUC__)
+    return fmt::format("g++ {}.{}.{}", __GNUC__, __GNUC_MINOR__, __GNUC_PATCHLEVEL__);
+#else
+    return "unknown";
+#endif
+}
+
+namespace {
+std::filesystem::path from_env_or(const char *var, const char *built_in, const char *installed) {
+    if (const char *env = std::getenv(var); env && *env) return env;
+    if (std::filesystem::is_directory(built_in)) return built_in;
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const auto candidate = exe.parent_path().parent_path() / installed;
+        if (std::filesystem::is_directory(candidate)) return candidate;
+    }
+    return built_in;
+}
+} // namespace
+
+std::filesystem::path cases_dir() {
+    return from_env_or("PARTICULA_CASES_DIR", PARTICULA_CASES_DIR, "share/particula/cases");
+}
+
+std::filesystem::path python_dir() {
+    return from_env_or("PARTICULA_PYTHON_DIR", PARTICULA_PYTHON_DIR, "share/particula/python");
+}
+
+} // namespace particula::run

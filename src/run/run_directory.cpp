@@ -1,0 +1,119 @@
+#include "particula/run/run_directory.hpp"
+
+#include <chrono>
+#include <ctime>
+
+#include <fmt/format.h>
+
+#include "particula/io/atomic_file.hpp"
+#include "particula/io/csv.hpp"
+#include "particula/io/vtk.hpp"
+#include "particula/run/build_info.hpp"
+
+namespace particula::run {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string json_string(const std::string &s) {
+    std::string out = "\"";
+    for (char c : s) {
+        switch (c) {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\n': out += "\\n"; break;
+        case '\t': out += "\\t"; break;
+        default:
+            if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", int(c));
+            else out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string now_iso() {
+    const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buf;
+}
+
+bool is_run_output(const std::string &name) {
+    for (const char *prefix : {"snapshot_", "exact_", "interpolant_", "plot_"})
+        if (name.rfind(prefix, 0) == 0) return true;
+    return name == "diagnostics.csv" || name == "snapshots.pvd";
+}
+
+} // namespace
+
+RunDirectory::RunDirectory(fs::path dir, std::string case_name, std::string method,
+                           std::string resolved_case, int threads, bool csv, bool vtk)
+    : m_dir(std::move(dir)), m_case(std::move(case_name)), m_method(std::move(method)),
+      m_resolved(std::move(resolved_case)), m_threads(threads), m_csv(csv), m_vtk(vtk),
+      m_started(now_iso()) {
+    fs::create_directories(m_dir);
+    // A previous run's outputs would mix with this one's: remove them (only in a run directory).
+    if (fs::exists(m_dir / "run.json"))
+        for (const auto &entry : fs::directory_iterator(m_dir))
+            if (entry.is_regular_file() && is_run_output(entry.path().filename().string()))
+                fs::remove(entry.path());
+    io::write_text_atomically(m_dir / "case.toml", m_resolved);
+}
+
+void RunDirectory::write_snapshot(std::size_t index, const Snapshot &s, std::size_t step) {
+    const std::string stem = fmt::format("snapshot_{:04}", index);
+    io::SnapshotInfo info{m_method, m_case, m_resolved, version(), git_revision(), compiler(),
+                          static_cast<std::int64_t>(step)};
+    io::write_snapshot_hdf5(m_dir / (stem + ".h5"), s, info);
+    if (m_csv) io::write_snapshot_csv(m_dir / (stem + ".csv"), s);
+    for (const auto &curve : s.curves)
+        io::write_table_csv(m_dir / fmt::format("{}_{:04}.csv", curve.name, index), curve.table);
+    if (m_vtk) {
+        io::write_snapshot_vtu(m_dir / (stem + ".vtu"), s);
+        m_pvd.emplace_back(s.time, stem + ".vtu");
+        io::write_pvd(m_dir / "snapshots.pvd", m_pvd);
+    }
+    m_snapshots.emplace_back(index, s.time);
+}
+
+void RunDirectory::add_diagnostics(Real time, std::size_t step, Real dt, std::size_t particles,
+                                   const std::vector<Total> &totals, double wall) {
+    if (m_diagnostics.names.empty()) {
+        std::vector<std::string> names = {"time", "step", "dt", "particles"};
+        for (const auto &t : totals) names.push_back(t.first);
+        names.push_back("wall_s");
+        m_diagnostics = Table(names);
+    }
+    std::vector<Real> row = {time, Real(step), dt, Real(particles)};
+    for (const auto &t : totals) row.push_back(t.second);
+    row.push_back(wall);
+    if (row.size() == m_diagnostics.names.size()) m_diagnostics.add_row(row);
+}
+
+void RunDirectory::flush_diagnostics() {
+    if (!m_diagnostics.names.empty())
+        io::write_table_csv(m_dir / "diagnostics.csv", m_diagnostics);
+}
+
+void RunDirectory::write_run_json(const RunStatus &st) {
+    std::string snaps;
+    for (const auto &[i, t] : m_snapshots)
+        snaps += fmt::format("{}{{\"index\": {}, \"time\": {:.17g}}}", snaps.empty() ? "" : ", ",
+                             i, t);
+    const std::string text = fmt::format(
+        "{{\n  \"program\": \"particula\",\n  \"version\": {},\n  \"git_revision\": {},\n"
+        "  \"compiler\": {},\n  \"case\": {},\n  \"method\": {},\n  \"threads\": {},\n"
+        "  \"started\": {},\n  \"status\": {},\n  \"error\": {},\n  \"time\": {:.17g},\n"
+        "  \"steps\": {},\n  \"particles\": {},\n  \"wall_time_s\": {:.6f},\n"
+        "  \"snapshots\": [{}]\n}}\n",
+        json_string(version()), json_string(git_revision()), json_string(compiler()),
+        json_string(m_case), json_string(m_method), m_threads, json_string(m_started),
+        json_string(st.status), json_string(st.error), st.time, st.steps, st.particles,
+        st.wall_seconds, snaps);
+    io::write_text_atomically(m_dir / "run.json", text);
+}
+
+} // namespace particula::run

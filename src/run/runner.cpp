@@ -1,0 +1,178 @@
+#include "particula/run/runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <optional>
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "particula/run/progress.hpp"
+#include "particula/run/registry.hpp"
+#include "particula/run/run_directory.hpp"
+
+namespace particula::run {
+
+namespace fs = std::filesystem;
+
+PreparedRun prepare(io::Config config) {
+    PreparedRun run{std::move(config), nullptr, {}, {}, 0, {}, true, 0, true, false};
+    auto &cfg = run.config;
+    std::vector<std::string> names;
+    for (const auto &m : methods()) names.push_back(m.name);
+    run.method = cfg.choice("method", names);
+    run.description = cfg.string("description", "");
+    run.t_end = cfg.real("time.end", std::nullopt, io::Bounds::positive());
+    run.sim = find_method(run.method).make(cfg);
+
+    std::vector<Real> times;
+    if (cfg.has("output.times") && cfg.has("output.every"))
+        cfg.fail("output.every", "give either output.times or output.every, not both");
+    if (cfg.has("output.every")) {
+        const Real every = cfg.real("output.every", std::nullopt, io::Bounds::positive());
+        const auto n = static_cast<std::size_t>(std::floor(run.t_end / every * (1 + 1e-12)));
+        for (std::size_t k = 1; k <= n; ++k) times.push_back(Real(k) * every);
+    } else {
+        times = cfg.reals("output.times", std::vector<Real>{run.t_end},
+                          io::Bounds{0, run.t_end, true, false});
+    }
+    for (std::size_t i = 1; i < times.size(); ++i)
+        if (!(times[i] > times[i - 1]))
+            cfg.fail(cfg.has("output.times") ? "output.times" : "output.every",
+                     "output times must increase");
+    if (times.empty() || std::abs(times.back() - run.t_end) > 1e-12 * run.t_end)
+        times.push_back(run.t_end);
+    else times.back() = run.t_end;
+    run.output_times = times;
+    run.output_initial = cfg.boolean("output.initial", true);
+    run.diagnostics_every = cfg.integer("output.diagnostics_every", 0, io::Bounds::non_negative());
+    const int dim = run.sim->dimension();
+    run.write_csv = cfg.boolean("output.csv", dim == 1);
+    run.write_vtk = cfg.boolean("output.vtk", dim > 1);
+    cfg.check_all_used();
+    return run;
+}
+
+void check_output_dir(const fs::path &dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir))
+        throw InputError(fmt::format("--output {}: cannot create the output directory ({})",
+                                     dir.string(), ec ? ec.message() : "not a directory"));
+    const fs::path probe = dir / ".particula-write-test";
+    {
+        std::ofstream out(probe);
+        if (!out)
+            throw InputError(
+                fmt::format("--output {}: the output directory is not writable", dir.string()));
+    }
+    fs::remove(probe, ec);
+}
+
+namespace {
+
+void check_totals(const std::vector<Total> &totals, Real t, std::size_t step) {
+    for (const auto &[name, value] : totals)
+        if (!std::isfinite(value))
+            throw RunError(fmt::format("total {} is {} at step {}, t = {:.17g}", name, value,
+                                       step, t));
+}
+
+} // namespace
+
+RunSummary execute(PreparedRun &run, const RunOptions &options) {
+    Simulation &sim = *run.sim;
+    const auto start = std::chrono::steady_clock::now();
+    auto wall = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+    std::optional<RunDirectory> dir;
+    if (!options.output_dir.empty())
+        dir.emplace(options.output_dir, run.config.name(), run.method, run.config.resolved_toml(),
+                    threads, run.write_csv, run.write_vtk);
+
+    RunSummary summary;
+    RunStatus status{"running", "", 0, sim.particle_count(), 0, sim.time()};
+    if (dir) dir->write_run_json(status);
+
+    std::size_t index = 0;
+    Real last_dt = 0;
+    auto output = [&] {
+        OutputRecord rec{index, sim.time(), summary.steps, sim.totals(), sim.errors()};
+        check_totals(rec.totals, sim.time(), summary.steps);
+        if (dir) {
+            dir->write_snapshot(index, sim.snapshot(), summary.steps);
+            dir->add_diagnostics(sim.time(), summary.steps, last_dt, sim.particle_count(),
+                                 rec.totals, wall());
+            dir->flush_diagnostics();
+        }
+        summary.outputs.push_back(std::move(rec));
+        ++index;
+    };
+
+    Progress progress(run.config.name(), sim.time(), run.t_end, options.progress);
+    try {
+        if (run.output_initial) output();
+        else ++index;
+        for (const Real target : run.output_times) {
+            while (sim.time() < target) {
+                if (options.stop && options.stop->load()) {
+                    summary.interrupted = true;
+                    break;
+                }
+                const Real before = sim.time();
+                last_dt = sim.step(target);
+                ++summary.steps;
+                if (!(sim.time() > before))
+                    throw RunError(fmt::format("the method made no progress at step {}, t = {:.17g}",
+                                               summary.steps, before));
+                if (dir && run.diagnostics_every > 0 &&
+                    summary.steps % std::size_t(run.diagnostics_every) == 0 && sim.time() < target) {
+                    auto totals = sim.totals();
+                    check_totals(totals, sim.time(), summary.steps);
+                    dir->add_diagnostics(sim.time(), summary.steps, last_dt, sim.particle_count(),
+                                         totals, wall());
+                }
+                progress.update(sim.time(), summary.steps);
+            }
+            if (summary.interrupted) break;
+            output();
+        }
+        if (summary.interrupted) output(); // the state reached, so that nothing is lost
+    } catch (const Error &e) {
+        status.status = "failed";
+        status.error = e.what();
+        if (dir) {
+            try {
+                dir->write_snapshot(index, sim.snapshot(), summary.steps);
+                dir->flush_diagnostics();
+            } catch (const Error &) {
+                // The state itself may be unwritable; run.json still says what happened.
+            }
+            status.steps = summary.steps;
+            status.wall_seconds = wall();
+            status.time = sim.time();
+            dir->write_run_json(status);
+        }
+        progress.finish(sim.time(), summary.steps);
+        throw;
+    }
+    progress.finish(sim.time(), summary.steps);
+    summary.wall_seconds = wall();
+    summary.particles = sim.particle_count();
+    if (dir) {
+        status.status = summary.interrupted ? "interrupted" : "completed";
+        status.steps = summary.steps;
+        status.particles = summary.particles;
+        status.wall_seconds = summary.wall_seconds;
+        status.time = sim.time();
+        dir->flush_diagnostics();
+        dir->write_run_json(status);
+    }
+    return summary;
+}
+
+} // namespace particula::run
