@@ -125,7 +125,7 @@ const FunctionInfo *find_function(std::string_view name) {
 Real sign_of(Real x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : x); }
 Real truth(bool b) { return b ? 1.0 : 0.0; }
 
-Real unary(const Instr &in, Real x) {
+[[gnu::always_inline]] inline Real unary(const Instr &in, Real x) {
     switch (in.op) {
     case Op::Neg:
         return -x;
@@ -200,7 +200,7 @@ Real unary(const Instr &in, Real x) {
     return std::numeric_limits<Real>::quiet_NaN();
 }
 
-Real binary(Op op, Real a, Real b) {
+[[gnu::always_inline]] inline Real binary(Op op, Real a, Real b) {
     switch (op) {
     case Op::Add:
         return a + b;
@@ -521,6 +521,24 @@ private:
     const std::vector<std::string> &m_variables;
     const std::map<std::string, Real> &m_constants;
     std::size_t m_pos = 0;
+    std::size_t m_nesting = 0;
+
+    /// Bounds the recursion, so that "((((...": fails with a message, not a stack overflow.
+    class Nest {
+    public:
+        explicit Nest(Parser &p) : m_parser(p) {
+            if (++m_parser.m_nesting > max_nesting)
+                m_parser.fail_at(m_parser.m_pos,
+                                 fmt::format("nested more than {} levels deep", max_nesting));
+        }
+        ~Nest() { --m_parser.m_nesting; }
+        Nest(const Nest &) = delete;
+        Nest &operator=(const Nest &) = delete;
+
+    private:
+        Parser &m_parser;
+    };
+    static constexpr std::size_t max_nesting = 1000;
 
     void skip_space() {
         while (m_pos < m_text.size() && (m_text[m_pos] == ' ' || m_text[m_pos] == '\t' ||
@@ -549,8 +567,11 @@ private:
     std::string found() const {
         if (m_pos >= m_text.size()) return "the end of the expression";
         std::size_t end = m_pos + 1;
+        auto byte = [&](std::size_t i) { return static_cast<unsigned char>(m_text[i]); };
         if (is_name_char(m_text[m_pos]) || m_text[m_pos] == '.')
             while (end < m_text.size() && (is_name_char(m_text[end]) || m_text[end] == '.')) ++end;
+        else if (byte(m_pos) >= 0xC0) // the whole UTF-8 character, not its first byte
+            while (end < m_text.size() && (byte(end) & 0xC0) == 0x80) ++end;
         return fmt::format("'{}'", m_text.substr(m_pos, end - m_pos));
     }
 
@@ -590,6 +611,7 @@ private:
     }
 
     NodePtr ternary() {
+        const Nest nest(*this);
         NodePtr c = logical_or();
         if (!accept("?")) return c;
         NodePtr a = ternary();
@@ -664,6 +686,7 @@ private:
 
     // Unary minus binds weaker than '^': -x^2 = -(x^2), but 2^-1 = 0.5.
     NodePtr prefix() {
+        const Nest nest(*this);
         if (accept("-")) return node(Op::Neg, prefix());
         if (accept("+")) return prefix();
         if (accept("!")) return node(Op::Not, prefix());

@@ -24,6 +24,18 @@ public:
 /// Value and the first three derivatives with respect to one variable.
 using Jet = std::array<Real, 4>;
 
+/// Grammar, loosest binding first:
+///   c ? a : b (right associative) | || | && | == != | < <= > >= | + - | * / |
+///   unary - + ! | ^ (right associative; tighter than unary minus: -x^2 = -(x^2), 2^-1 = 0.5)
+/// Numbers 1, 1.5, 1e-3, .5; names are the declared variables, then the caller's constants,
+/// then pi and e.  Comparisons and logic give 1 or 0 (derivative 0); a condition is true when
+/// it is not 0 (NaN is true), and only the branch taken is evaluated.  Functions: sin cos tan
+/// asin acos atan sinh cosh tanh asinh acosh atanh exp log (natural; also ln) log10 log2 sqrt
+/// cbrt abs sign floor ceil erf, min max atan2 pow hypot (two arguments) and if(c, a, b).
+/// A power with a constant integer exponent is a product (negative bases allowed, exact
+/// derivatives); a^b with b depending on the variable of a jet is exp(b log a).
+/// Constant subexpressions are folded when parsed.  An Expression is immutable: copies share
+/// the compiled program and may be evaluated from several threads at once.
 class Expression {
 public:
     Expression(); ///< the constant 0, with no variables

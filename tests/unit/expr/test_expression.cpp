@@ -407,6 +407,10 @@ TEST(ExpressionErrors, Messages) {
     EXPECT_NE(message_of("1e").find("exponent"), std::string::npos);
     EXPECT_NE(message_of("1e999").find("out of range"), std::string::npos);
     EXPECT_NE(message_of("x # 2").find("'#'"), std::string::npos);
+    EXPECT_NE(message_of(std::string(100000, '(')).find("nested more than"), std::string::npos);
+    EXPECT_NE(message_of(std::string(100000, '-') + "x").find("nested more than"),
+              std::string::npos);
+    EXPECT_NE(message_of("2 \u00b7 x").find("found '\u00b7'"), std::string::npos);
     EXPECT_NE(message_of("t + 1", {"x", "v"}).find("(variables: x, v; constants: pi, e)"),
               std::string::npos);
     EXPECT_NE(message_of("x", {"x", "x"}).find("declared twice"), std::string::npos);
