@@ -395,7 +395,7 @@ std::string Config::resolved_toml() const {
     std::ostringstream out;
     out << "# Resolved configuration of " << m_impl->source
         << ": every key the run read, defaults included.\n";
-    out << toml::format(m_impl->resolved, 100);
+    out << m_impl->resolved;
     return out.str();
 }
 

@@ -240,9 +240,9 @@ std::string read_string_attr(hid_t obj, const char *name) {
     Handle type(H5Aget_type(attr), H5Tclose, "attribute type");
     if (H5Tis_variable_str(type) > 0) return {};
     const std::size_t size = H5Tget_size(type);
-    std::string value(size, '\0');
+    std::string value(size + 1, '\0');
     Handle mem(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
-    H5Tset_size(mem, size);
+    H5Tset_size(mem, size + 1);
     check(H5Aread(attr, mem, value.data()), "attribute read");
     value.erase(std::find(value.begin(), value.end(), '\0'), value.end());
     return value;

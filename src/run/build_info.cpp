@@ -41,4 +41,10 @@ std::filesystem::path python_dir() {
     return from_env_or("PARTICULA_PYTHON_DIR", PARTICULA_PYTHON_DIR, "share/particula/python");
 }
 
+std::string python_interpreter() {
+    if (const char *env = std::getenv("PARTICULA_PYTHON"); env && *env) return env;
+    if (std::filesystem::exists("/usr/bin/python3")) return "/usr/bin/python3";
+    return "python3";
+}
+
 } // namespace particula::run

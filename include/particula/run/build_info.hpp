@@ -12,5 +12,7 @@ std::string compiler();
 std::filesystem::path cases_dir();
 /// Plot scripts: $PARTICULA_PYTHON_DIR, else the source tree's python/.
 std::filesystem::path python_dir();
+/// The Python that has Debian's matplotlib: $PARTICULA_PYTHON, else /usr/bin/python3, else python3.
+std::string python_interpreter();
 
 } // namespace particula::run

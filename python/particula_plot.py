@@ -1,0 +1,193 @@
+#!/usr/bin/env python3
+"""Plot the snapshots of a particula run directory next to the exact solution.
+
+    python3 particula_plot.py RUN_DIR [--fields rho,p]
+
+Writes RUN_DIR/plot_NNNN.png for every snapshot_NNNN.h5: particles as markers, the exact
+solution (exact_NNNN.csv) and other curves (e.g. interpolant_NNNN.csv) as lines.  1D runs are
+plotted against x; 2D/3D runs against the radius from the box centre when the exact curve is
+radial (column "r"), against x when it is along the axis, and as a map of the density otherwise.
+"""
+import argparse
+import glob
+import os
+import re
+import sys
+
+import numpy as np
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+try:
+    import h5py
+except ImportError:  # CSV is enough for 1D runs
+    h5py = None
+
+LABELS = {
+    "rho": r"density $\rho$",
+    "u": "$u$",
+    "depth": "depth $h$",
+    "vx": "velocity $v_x$",
+    "v": "velocity $v$",
+    "p": "pressure $p$",
+    "e": "internal energy $e$",
+    "h": "smoothing length $h$",
+    "m": "mass $m$",
+}
+PREFERRED = ["rho", "u", "depth", "vx", "v", "p", "e"]
+
+
+def read_csv(path):
+    """A CSV with a header line, as a dict of numpy columns."""
+    with open(path) as f:
+        names = f.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    if data.size == 0:
+        return {n: np.empty(0) for n in names}
+    return {n: data[:, i] for i, n in enumerate(names)}
+
+
+def read_h5(path):
+    """Particle columns of an HDF5 snapshot under their CSV names, plus header facts."""
+    with h5py.File(path, "r") as f:
+        head = f["Header"].attrs
+        dim = int(np.ravel(head["Dimension"])[0])
+        time = float(np.ravel(head["Time"])[0])
+        box = np.array(head["BoxSize"], dtype=float)
+        lo = np.array(head["BoxOrigin"], dtype=float) if "BoxOrigin" in head else np.zeros(3)
+        part = f["PartType0"]
+        cols = {}
+        pos = part["Coordinates"][...]
+        for a, name in enumerate("xyz"[:dim]):
+            cols[name] = pos[:, a]
+        if "Velocities" in part:
+            vel = part["Velocities"][...]
+            for a, name in enumerate("xyz"[:dim]):
+                cols["v" + name] = vel[:, a]
+        for name, ds in part.items():
+            if isinstance(part.get(name, getlink=True), h5py.SoftLink):
+                continue
+            csv = ds.attrs.get("CsvName")
+            if csv is None or ds.ndim != 1:
+                continue
+            cols[csv.decode() if isinstance(csv, bytes) else str(csv)] = ds[...]
+    return dim, time, lo, box, cols
+
+
+def curves_for(run_dir, index):
+    """Named curves written beside snapshot `index`."""
+    out = {}
+    for path in sorted(glob.glob(os.path.join(run_dir, f"*_{index:04d}.csv"))):
+        name = os.path.basename(path)[: -len(f"_{index:04d}.csv")]
+        if name != "snapshot":
+            out[name] = read_csv(path)
+    return out
+
+
+def choose_fields(particles, curves, requested):
+    if requested:
+        return [f for f in requested if f in particles]
+    exact = curves.get("exact", {})
+    fields = [f for f in PREFERRED if f in particles and f in exact]
+    if not fields:
+        fields = [f for f in PREFERRED if f in particles]
+    return fields[:4]
+
+
+def plot_snapshot(run_dir, index, requested, title):
+    h5_path = os.path.join(run_dir, f"snapshot_{index:04d}.h5")
+    csv_path = os.path.join(run_dir, f"snapshot_{index:04d}.csv")
+    curves = curves_for(run_dir, index)
+    if h5py is not None and os.path.exists(h5_path):
+        dim, time, lo, box, particles = read_h5(h5_path)
+    else:
+        particles = read_csv(csv_path)
+        dim, time, lo, box = 1, float("nan"), np.zeros(3), np.zeros(3)
+    fields = choose_fields(particles, curves, requested)
+    exact = curves.get("exact", {})
+    radial = dim > 1 and "r" in exact
+    if dim == 1 or radial or "x" in exact:
+        if radial:
+            centre = lo[:dim] + 0.5 * box[:dim]
+            pos = np.stack([particles[a] for a in "xyz"[:dim]], axis=1)
+            absc = np.linalg.norm(pos - centre, axis=1)
+            xname = "r"
+            if "v" in exact and "v" not in particles and "vx" in particles:
+                vel = np.stack([particles["v" + a] for a in "xyz"[:dim]], axis=1)
+                particles["v"] = np.sum(vel * (pos - centre), axis=1) / np.maximum(absc, 1e-300)
+                if "v" not in fields:
+                    fields = (fields + ["v"])[:4]
+        else:
+            absc = particles["x"]
+            xname = "x"
+        if not fields:
+            print(f"particula_plot: no field to plot in snapshot {index}", file=sys.stderr)
+            return None
+        n = len(fields)
+        ncol = 2 if n > 1 else 1
+        nrow = (n + 1) // 2
+        fig, axes = plt.subplots(nrow, ncol, figsize=(6.0 * ncol, 3.8 * nrow), squeeze=False)
+        many = absc.size > 5000
+        for ax, field in zip(axes.flat, fields):
+            ax.plot(absc, particles[field], ".", ms=1.0 if many else 3.0, alpha=0.5 if many else 0.9,
+                    color="tab:blue", label="particles", rasterized=many)
+            for name, curve in curves.items():
+                if field in curve and xname in curve:
+                    style = dict(color="k", lw=1.3) if name == "exact" else dict(color="tab:orange", lw=0.9)
+                    ax.plot(curve[xname], curve[field], "-", label=name, **style)
+            ax.set_xlabel(xname)
+            ax.set_ylabel(LABELS.get(field, field))
+            ax.grid(alpha=0.3)
+            ax.legend(loc="best", fontsize=8)
+        for ax in list(axes.flat)[n:]:
+            ax.set_visible(False)
+    else:
+        field = (requested or ["rho"])[0]
+        if field not in particles:
+            field = fields[0] if fields else None
+        if field is None:
+            return None
+        fig, ax = plt.subplots(figsize=(6.5, 5.5))
+        sc = ax.scatter(particles["x"], particles["y"], c=particles[field], s=2.0, cmap="viridis",
+                        rasterized=True)
+        fig.colorbar(sc, ax=ax, label=LABELS.get(field, field))
+        ax.set_aspect("equal")
+        ax.set_xlabel("x")
+        ax.set_ylabel("y")
+    fig.suptitle(f"{title}   t = {time:.4g}")
+    fig.tight_layout()
+    out = os.path.join(run_dir, f"plot_{index:04d}.png")
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("run_dir")
+    ap.add_argument("--fields", default="", help="comma-separated CSV field names to plot")
+    args = ap.parse_args()
+    snaps = sorted(glob.glob(os.path.join(args.run_dir, "snapshot_*.h5")))
+    if not snaps:
+        snaps = sorted(glob.glob(os.path.join(args.run_dir, "snapshot_*.csv")))
+    if not snaps:
+        print(f"particula_plot: {args.run_dir}: no snapshots", file=sys.stderr)
+        return 2
+    title = os.path.basename(os.path.normpath(args.run_dir))
+    requested = [f for f in args.fields.split(",") if f]
+    written = []
+    for path in snaps:
+        m = re.search(r"snapshot_(\d+)\.", path)
+        out = plot_snapshot(args.run_dir, int(m.group(1)), requested, title)
+        if out:
+            written.append(out)
+    for w in written:
+        print(w)
+    return 0 if written else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
