@@ -1,0 +1,13 @@
+#pragma once
+// The SPH method's entry point for the driver: reads a case (domain.dimension, initial.kind,
+// eos.*, sph.*, particles.*) and builds the run.  See docs/methods/sph.md for every key.
+#include <memory>
+
+#include "particula/core/simulation.hpp"
+#include "particula/io/config.hpp"
+
+namespace particula::sph {
+
+std::unique_ptr<Simulation> make_sph(io::Config &cfg);
+
+} // namespace particula::sph

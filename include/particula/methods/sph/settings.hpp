@@ -1,0 +1,81 @@
+#pragma once
+// Run-time choices of the SPH method and the initial data it starts from.  The factory fills
+// these from a case file; tests fill them directly.
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "particula/core/box.hpp"
+#include "particula/core/types.hpp"
+#include "particula/core/vec.hpp"
+
+namespace particula::sph {
+
+/// Equations of motion: the lecture's (symmetric kernel average, energy equation with the
+/// neighbour's p/rho^2) or the grad-h density-energy form (Springel & Hernquist 2002; Price 2012).
+enum class Scheme { lecture, gradh };
+enum class Eos { ideal, isothermal };
+/// Time-dependent viscosity switch: none (alpha fixed), Morris & Monaghan (1997), or the
+/// simplified Cullen & Dehnen (2010) switch of Price et al. (2018).
+enum class ViscositySwitch { none, morris_monaghan, cullen_dehnen };
+/// Per-axis boundary: periodic wrap, reflecting wall (mirror particles), or open.
+enum class Boundary { periodic, wall, open };
+
+struct Settings {
+    Scheme scheme = Scheme::gradh;
+    Eos eos = Eos::ideal;
+    Real gamma = 1.4;
+    Real sound_speed = 1;    ///< isothermal EOS only
+    Real eta = 1.2;          ///< h = eta (m/rho)^(1/D)
+    Real h_tolerance = 1e-6; ///< relative tolerance of the h-rho solve
+    int h_max_iterations = 100;
+    // Artificial viscosity (Monaghan 1997, signal-velocity form).
+    Real alpha = 1;          ///< fixed alpha, or alpha_max with a switch
+    Real alpha_min = 0.1;    ///< floor of the time-dependent switch
+    Real beta = 2;           ///< v_sig = c_i + c_j - beta w_ij
+    Real decay_length = 0.1; ///< tau = h / (decay_length c)
+    ViscositySwitch viscosity_switch = ViscositySwitch::none;
+    bool balsara = false; ///< Balsara (1995) shear limiter
+    // Artificial conductivity (Price 2008): v_sig^u = sqrt(|p_i - p_j| / rho_ij).
+    Real alpha_u = 1;
+    // Time step: CFL on the signal velocity and the force criterion.
+    Real cfl = 0.3;
+    Real force_factor = 0.25;
+    Real dt_max = 1e30;
+    /// Re-sort particles by cell every this many steps (memory locality); 0 never.
+    int sort_every = 16;
+};
+
+/// Initial particle data in D dimensions.
+template <int D>
+struct InitialData {
+    Box<D> box;
+    std::array<Boundary, D> boundary{};
+    std::vector<Vec<D>> x;
+    std::vector<Vec<D>> v;
+    std::vector<Real> m;
+    std::vector<Real> e; ///< specific internal energy
+    std::vector<Real> h; ///< initial guess of the smoothing length (solved on start)
+};
+
+/// An exact solution the run is compared with: either a profile along x (planar problems)
+/// or a radial profile about `centre`.
+struct ExactState {
+    Real rho = 0, v = 0, p = 0, e = 0;
+};
+struct ExactSolution {
+    enum class Geometry { along_x, radial } geometry = Geometry::along_x;
+    /// Velocity compared: the x component (tubes), the radial or the azimuthal one.
+    enum class Velocity { x, radial, azimuthal } velocity = Velocity::x;
+    std::array<Real, 3> centre{0, 0, 0};
+    Real lo = 0, hi = 1; ///< range of x or r sampled for the "exact" curve
+    /// The state at a coordinate (x or r) and time; empty when there is no exact solution.
+    std::function<ExactState(Real coordinate, Real time)> at;
+    bool has_energy = true; ///< whether e (and p) are compared
+};
+
+std::string to_string(Scheme s);
+std::string to_string(ViscositySwitch s);
+
+} // namespace particula::sph

@@ -1,0 +1,608 @@
+#pragma once
+// SPH for the compressible Euler equations: the engine, templated on the dimension D, the
+// kernel K and the neighbour search S (particula::neighbours::CellList<D> in the library).
+//
+// Sources: density by summation with h = eta (m/rho)^(1/D) and the grad-h terms Omega
+// (Springel & Hernquist, MNRAS 333 (2002) 649; Price, J. Comput. Phys. 231 (2012) 759);
+// artificial viscosity in the signal-velocity form (Monaghan, J. Comput. Phys. 136 (1997) 298)
+// with the Balsara (1995) limiter, the Morris & Monaghan (1997) switch or the simplified
+// Cullen & Dehnen (2010) switch of Price et al., PASA 35 (2018) e031; artificial conductivity
+// (Price, J. Comput. Phys. 227 (2008) 10040); leapfrog kick-drift-kick.
+//
+// Every loop is a gather: particle i sums over its neighbours j and writes only its own
+// entries, so results do not depend on the number of threads.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numeric>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "particula/core/box.hpp"
+#include "particula/core/error.hpp"
+#include "particula/core/vec.hpp"
+#include "particula/methods/sph/settings.hpp"
+
+namespace particula::sph {
+
+/// Cross product magnitude of the velocity curl contribution in D dimensions.
+template <int D>
+inline Real curl_norm(const std::array<Real, 3> &c) {
+    if constexpr (D == 1)
+        return 0;
+    else if constexpr (D == 2)
+        return std::abs(c[2]);
+    else
+        return std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+}
+
+/// Counters of the work done in the last step, for benchmarks.
+struct StepStats {
+    std::size_t density_pairs = 0;
+    std::size_t force_pairs = 0;
+    std::size_t h_iterations = 0;
+    int ghost_passes = 0;
+};
+
+template <int D, class K, class S>
+class Solver {
+public:
+    Solver(InitialData<D> init, const Settings &settings)
+        : m_set(settings), m_box(init.box), m_boundary(init.boundary) {
+        m_n = init.x.size();
+        if (m_n == 0) throw InputError("sph: the initial data holds no particles");
+        if (init.v.size() != m_n || init.m.size() != m_n || init.e.size() != m_n ||
+            init.h.size() != m_n)
+            throw InputError("sph: initial arrays of different lengths");
+        for (int a = 0; a < D; ++a)
+            if ((m_boundary[std::size_t(a)] == Boundary::periodic) !=
+                m_box.periodic[std::size_t(a)])
+                throw InputError("sph: box periodicity and boundary kinds disagree");
+        m_x = std::move(init.x);
+        m_v = std::move(init.v);
+        m_m = std::move(init.m);
+        m_e = std::move(init.e);
+        m_h = std::move(init.h);
+        m_id.resize(m_n);
+        std::iota(m_id.begin(), m_id.end(), ParticleId(1));
+        for (std::size_t i = 0; i < m_n; ++i) {
+            if (!m_box.contains(m_x[i]))
+                throw InputError(fmt::format("sph: particle {} lies outside the box", i + 1));
+            if (!(m_m[i] > 0)) throw InputError("sph: particle masses must be positive");
+            if (!(m_e[i] >= 0) && m_set.eos == Eos::ideal)
+                throw InputError("sph: internal energies must be non-negative");
+            if (!(m_h[i] > 0)) throw InputError("sph: initial smoothing lengths must be > 0");
+        }
+        m_alpha.assign(m_n, m_set.viscosity_switch == ViscositySwitch::none ? m_set.alpha
+                                                                            : m_set.alpha_min);
+        m_divv_old.assign(m_n, 0);
+        compute_forces(Real(0));
+        if (m_set.viscosity_switch == ViscositySwitch::cullen_dehnen) m_divv_old = m_divv;
+        check_finite();
+    }
+
+    // --- state -----------------------------------------------------------------------
+    std::size_t size() const { return m_n; }
+    Real time() const { return m_t; }
+    long steps() const { return m_step; }
+    const Box<D> &box() const { return m_box; }
+    const Settings &settings() const { return m_set; }
+    std::span<const Vec<D>> x() const { return {m_x.data(), m_n}; }
+    std::span<const Vec<D>> v() const { return {m_v.data(), m_n}; }
+    std::span<const Real> m() const { return {m_m.data(), m_n}; }
+    std::span<const Real> e() const { return {m_e.data(), m_n}; }
+    std::span<const Real> rho() const { return {m_rho.data(), m_n}; }
+    std::span<const Real> h() const { return {m_h.data(), m_n}; }
+    std::span<const Real> p() const { return {m_p.data(), m_n}; }
+    std::span<const Real> omega() const { return {m_omega.data(), m_n}; }
+    std::span<const Real> alpha() const { return {m_alpha.data(), m_n}; }
+    std::span<const Vec<D>> acceleration() const { return {m_a.data(), m_n}; }
+    std::span<const Real> energy_rate() const { return {m_de.data(), m_n}; }
+    std::span<const ParticleId> ids() const { return {m_id.data(), m_n}; }
+    Real next_dt() const { return m_dt_next; }
+    const StepStats &stats() const { return m_stats; }
+
+    Real total_mass() const {
+        Real s = 0;
+        for (std::size_t i = 0; i < m_n; ++i) s += m_m[i];
+        return s;
+    }
+    Vec<D> total_momentum() const {
+        Vec<D> s{};
+        for (std::size_t i = 0; i < m_n; ++i) s += m_m[i] * m_v[i];
+        return s;
+    }
+    Real kinetic_energy() const {
+        Real s = 0;
+        for (std::size_t i = 0; i < m_n; ++i) s += Real(0.5) * m_m[i] * norm2(m_v[i]);
+        return s;
+    }
+    Real thermal_energy() const {
+        Real s = 0;
+        for (std::size_t i = 0; i < m_n; ++i) s += m_m[i] * m_e[i];
+        return s;
+    }
+
+    /// One leapfrog kick-drift-kick step, never past t_stop; returns the step taken.
+    Real step(Real t_stop) {
+        if (!(t_stop > m_t)) return 0;
+        Real dt = std::min(m_dt_next, m_set.dt_max);
+        // Land exactly on t_stop; split the last two steps evenly so that no sliver is left.
+        if (m_t + dt >= t_stop)
+            dt = t_stop - m_t;
+        else if (m_t + 2 * dt > t_stop)
+            dt = Real(0.5) * (t_stop - m_t);
+        const Real half = Real(0.5) * dt;
+        m_v_half.resize(m_n);
+        m_e_half.resize(m_n);
+        const bool evolve_e = m_set.eos == Eos::ideal;
+        const auto n = static_cast<std::ptrdiff_t>(m_n);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+            const auto i = std::size_t(ii);
+            m_v_half[i] = m_v[i] + half * m_a[i];
+            m_e_half[i] = evolve_e ? m_e[i] + half * m_de[i] : m_e[i];
+            m_x[i] += dt * m_v_half[i];
+            // Predicted velocity and energy at the end of the step for the velocity-dependent
+            // (dissipative) forces.
+            m_v[i] = m_v_half[i] + half * m_a[i];
+            m_e[i] = evolve_e ? std::max(m_e_half[i] + half * m_de[i], Real(0)) : m_e[i];
+            apply_boundary(m_x[i], m_v[i], m_v_half[i]);
+        }
+        m_t = (m_t + dt >= t_stop) ? t_stop : m_t + dt;
+        ++m_step;
+        if (m_set.sort_every > 0 && m_step % m_set.sort_every == 0) m_sort_pending = true;
+        compute_forces(dt);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+            const auto i = std::size_t(ii);
+            m_v[i] = m_v_half[i] + half * m_a[i];
+            if (evolve_e) m_e[i] = m_e_half[i] + half * m_de[i];
+        }
+        update_switch(dt);
+        check_finite();
+        return dt;
+    }
+
+private:
+    // --- boundaries -------------------------------------------------------------------
+    void apply_boundary(Vec<D> &x, Vec<D> &v, Vec<D> &vh) const {
+        for (int a = 0; a < D; ++a) {
+            const auto k = std::size_t(a);
+            if (m_boundary[k] == Boundary::periodic) continue;
+            if (m_boundary[k] == Boundary::wall) {
+                // A particle that crossed a wall is reflected back with its normal velocity
+                // reversed (only happens with steps too large for the wall pressure to act).
+                if (x[a] < m_box.lo[a]) {
+                    x[a] = 2 * m_box.lo[a] - x[a];
+                    v[a] = -v[a];
+                    vh[a] = -vh[a];
+                } else if (x[a] >= m_box.hi[a]) {
+                    x[a] = 2 * m_box.hi[a] - x[a];
+                    v[a] = -v[a];
+                    vh[a] = -vh[a];
+                }
+            }
+        }
+        x = m_box.wrap(x);
+    }
+
+    /// Mirror particles across the reflecting walls: every particle (real or earlier mirror)
+    /// within `reach` of a wall gets an image with the normal velocity reversed.
+    void make_ghosts(Real reach) {
+        m_x.resize(m_n);
+        m_v.resize(m_n);
+        m_m.resize(m_n);
+        m_source.resize(m_n);
+        std::iota(m_source.begin(), m_source.end(), std::size_t(0));
+        for (int a = 0; a < D; ++a) {
+            if (m_boundary[std::size_t(a)] != Boundary::wall) continue;
+            const std::size_t count = m_x.size();
+            for (std::size_t i = 0; i < count; ++i) {
+                for (int side = 0; side < 2; ++side) {
+                    const Real wall = side == 0 ? m_box.lo[a] : m_box.hi[a];
+                    if (std::abs(m_x[i][a] - wall) >= reach) continue;
+                    Vec<D> xg = m_x[i];
+                    Vec<D> vg = m_v[i];
+                    xg[a] = 2 * wall - xg[a];
+                    vg[a] = -vg[a];
+                    m_x.push_back(xg);
+                    m_v.push_back(vg);
+                    m_m.push_back(m_m[i]);
+                    m_source.push_back(m_source[i]);
+                }
+            }
+        }
+    }
+
+    void copy_to_ghosts() {
+        const std::size_t total = m_x.size();
+        for (std::size_t g = m_n; g < total; ++g) {
+            const std::size_t s = m_source[g];
+            m_rho[g] = m_rho[s];
+            m_h[g] = m_h[s];
+            m_omega[g] = m_omega[s];
+            m_p[g] = m_p[s];
+            m_c[g] = m_c[s];
+            m_e[g] = m_e[s];
+            m_visc[g] = m_visc[s];
+        }
+    }
+
+    void drop_ghosts() {
+        for (auto *col : {&m_rho, &m_h, &m_omega, &m_p, &m_c, &m_e, &m_visc}) col->resize(m_n);
+        m_x.resize(m_n);
+        m_v.resize(m_n);
+        m_m.resize(m_n);
+    }
+
+    // --- equation of state ------------------------------------------------------------
+    Real pressure(Real rho, Real e) const {
+        if (m_set.eos == Eos::ideal) return (m_set.gamma - 1) * rho * e;
+        return m_set.sound_speed * m_set.sound_speed * rho;
+    }
+    Real sound_speed(Real rho, Real p) const {
+        if (m_set.eos == Eos::ideal) return std::sqrt(m_set.gamma * std::max(p, Real(0)) / rho);
+        return m_set.sound_speed;
+    }
+
+    // --- locality ---------------------------------------------------------------------
+    void sort_by_cell() {
+        const auto &order = m_search.sorted_order();
+        std::vector<std::size_t> perm;
+        perm.reserve(m_n);
+        for (std::size_t k : order)
+            if (k < m_n) perm.push_back(k);
+        if (perm.size() != m_n) return;
+        auto apply = [&](auto &col) {
+            using T = typename std::decay_t<decltype(col)>::value_type;
+            std::vector<T> out(m_n);
+            for (std::size_t i = 0; i < m_n; ++i) out[i] = col[perm[i]];
+            col.swap(out);
+        };
+        apply(m_x);
+        apply(m_v);
+        apply(m_m);
+        apply(m_e);
+        apply(m_h);
+        apply(m_id);
+        apply(m_alpha);
+        apply(m_divv_old);
+        if (m_v_half.size() == m_n) apply(m_v_half);
+        if (m_e_half.size() == m_n) apply(m_e_half);
+    }
+
+    Real h_max_real() const {
+        Real hmax = 0;
+        for (std::size_t i = 0; i < m_n; ++i) hmax = std::max(hmax, m_h[i]);
+        return hmax;
+    }
+
+    // --- density and smoothing length -------------------------------------------------
+    /// Solve rho_i(h_i) = m_i (eta/h_i)^D for every real particle (Newton, bisection when
+    /// Newton leaves the bracket); then Omega, div v and |curl v|.
+    void compute_density(Real search_h) {
+        const Real support = K::support;
+        const std::size_t total = m_x.size();
+        m_rho.resize(total);
+        m_omega.resize(total);
+        m_divv.resize(m_n);
+        m_curlv.resize(m_n);
+        m_h.resize(total);
+        std::size_t pairs = 0, iterations = 0;
+        const Real radius_cap = support * search_h;
+        const auto n = static_cast<std::ptrdiff_t>(m_n);
+        bool failed = false;
+        std::size_t failed_at = 0;
+#pragma omp parallel reduction(+ : pairs, iterations)
+        {
+            std::vector<Real> cr; // candidate distances
+            std::vector<std::size_t> cj;
+            std::vector<Vec<D>> cdx;
+#pragma omp for schedule(dynamic, 64)
+            for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+                const auto i = std::size_t(ii);
+                Real h = m_h[i];
+                const Real mi = m_m[i];
+                Real h_lo = 0, h_hi = std::numeric_limits<Real>::infinity();
+                Real gather_h = 0;
+                bool converged = false;
+                Real rho_s = 0, dwdh_sum = 0;
+                for (int it = 0; it < m_set.h_max_iterations; ++it) {
+                    if (support * h > support * gather_h) {
+                        // Gather the candidates once for a range of h.
+                        gather_h = std::min(Real(1.3) * h, search_h);
+                        if (h > gather_h) h = gather_h;
+                        cr.clear();
+                        cj.clear();
+                        cdx.clear();
+                        m_search.for_each_neighbour(m_x[i],
+                                                    std::min(support * gather_h, radius_cap),
+                                                    [&](std::size_t j, const Vec<D> &dx) {
+                                                        cj.push_back(j);
+                                                        cdx.push_back(dx);
+                                                        cr.push_back(norm(dx));
+                                                    });
+                    }
+                    ++iterations;
+                    rho_s = 0;
+                    dwdh_sum = 0;
+                    for (std::size_t k = 0; k < cr.size(); ++k) {
+                        const Real mj = m_m[cj[k]];
+                        rho_s += mj * K::w(cr[k], h);
+                        dwdh_sum += mj * K::dw_dh(cr[k], h);
+                    }
+                    const Real rho_h = mi * std::pow(m_set.eta / h, Real(D));
+                    const Real f = rho_s - rho_h;
+                    const Real fp = dwdh_sum + Real(D) * rho_h / h;
+                    if (f < 0)
+                        h_lo = std::max(h_lo, h);
+                    else
+                        h_hi = std::min(h_hi, h);
+                    Real h_new = fp > 0 ? h - f / fp : -1;
+                    if (!(h_new > h_lo && h_new < h_hi)) {
+                        h_new = std::isfinite(h_hi) ? Real(0.5) * (h_lo + h_hi) : Real(1.5) * h;
+                    }
+                    if (h_new > search_h) h_new = search_h;
+                    const Real change = std::abs(h_new - h) / h;
+                    if (change < m_set.h_tolerance) {
+                        converged = true;
+                        break;
+                    }
+                    if (h_new >= search_h && h >= search_h) break; // hit the search cap
+                    h = h_new;
+                }
+                if (!converged && h < search_h) {
+#pragma omp critical(sph_h_failed)
+                    {
+                        failed = true;
+                        failed_at = i;
+                    }
+                }
+                m_h[i] = h;
+                m_rho[i] = rho_s;
+                // Omega = 1 - (dh/drho) sum m_j dW/dh with dh/drho = -h/(D rho).
+                m_omega[i] =
+                    m_set.scheme == Scheme::gradh ? 1 + h / (Real(D) * rho_s) * dwdh_sum : Real(1);
+                // Velocity divergence and curl at the converged h.
+                Real divv = 0;
+                std::array<Real, 3> curl{0, 0, 0};
+                const Vec<D> vi = m_v[i];
+                for (std::size_t k = 0; k < cr.size(); ++k) {
+                    if (cr[k] >= support * h) continue;
+                    ++pairs;
+                    const std::size_t j = cj[k];
+                    const Real g = K::grad_factor(cr[k], h) * m_m[j];
+                    const Vec<D> dv = m_v[j] - vi;
+                    divv += g * dot(dv, cdx[k]);
+                    if constexpr (D == 2) {
+                        curl[2] += g * (dv[0] * cdx[k][1] - dv[1] * cdx[k][0]);
+                    } else if constexpr (D == 3) {
+                        curl[0] += g * (dv[1] * cdx[k][2] - dv[2] * cdx[k][1]);
+                        curl[1] += g * (dv[2] * cdx[k][0] - dv[0] * cdx[k][2]);
+                        curl[2] += g * (dv[0] * cdx[k][1] - dv[1] * cdx[k][0]);
+                    }
+                }
+                const Real norm_factor = 1 / (m_omega[i] * rho_s);
+                m_divv[i] = divv * norm_factor;
+                m_curlv[i] = curl_norm<D>(curl) * norm_factor;
+            }
+        }
+        m_stats.density_pairs = pairs;
+        m_stats.h_iterations = iterations;
+        if (failed)
+            throw RunError(fmt::format(
+                "sph: the smoothing length of particle {} did not converge in {} iterations at "
+                "step {}, t = {} (raise sph.h_max_iterations or check the initial data)",
+                m_id[failed_at], m_set.h_max_iterations, m_step, m_t));
+    }
+
+    // --- forces ---------------------------------------------------------------------
+    void compute_forces(Real dt) {
+        const Real support = K::support;
+        m_stats.ghost_passes = 0;
+        bool has_walls = false;
+        for (auto b : m_boundary) has_walls = has_walls || b == Boundary::wall;
+        m_e.resize(m_n);
+        m_h.resize(m_n);
+        Real hmax = h_max_real();
+        // The h solve may grow h by this much before the neighbour structures are rebuilt.
+        Real growth = Real(1.5);
+        for (int pass = 0;; ++pass) {
+            const Real search_h = growth * hmax;
+            if (has_walls)
+                make_ghosts(support * search_h);
+            else
+                m_source.clear();
+            const std::size_t total = m_x.size();
+            m_h.resize(total);
+            for (std::size_t g = m_n; g < total; ++g) m_h[g] = m_h[m_source[g]];
+            m_search.build(std::span<const Vec<D>>(m_x.data(), total), m_box, support * search_h);
+            if (m_sort_pending && pass == 0) {
+                m_sort_pending = false;
+                drop_ghosts();
+                sort_by_cell();
+                --pass;
+                continue;
+            }
+            compute_density(search_h);
+            ++m_stats.ghost_passes;
+            const Real new_max = h_max_real();
+            if (new_max < search_h * Real(0.999)) break;
+            if (pass > 20) throw RunError("sph: the smoothing lengths grow without bound");
+            hmax = new_max;
+            growth *= 2;
+            drop_ghosts();
+            m_h.resize(m_n);
+        }
+        const std::size_t total = m_x.size();
+        m_p.resize(total);
+        m_c.resize(total);
+        m_e.resize(total);
+        m_visc.resize(total);
+        m_balsara.resize(m_n);
+        for (std::size_t i = 0; i < m_n; ++i) {
+            m_p[i] = pressure(m_rho[i], m_e[i]);
+            m_c[i] = sound_speed(m_rho[i], m_p[i]);
+            Real b = 1;
+            if (m_set.balsara && D > 1) {
+                const Real dv = std::abs(m_divv[i]);
+                b = dv / (dv + m_curlv[i] + Real(1e-4) * m_c[i] / m_h[i]);
+            }
+            m_balsara[i] = b;
+            m_visc[i] = m_alpha[i] * b;
+        }
+        copy_to_ghosts();
+        (void)dt;
+
+        // Pair loop: accelerations, energy rates, signal velocities.
+        m_a.resize(m_n);
+        m_de.resize(m_n);
+        m_vsig.resize(m_n);
+        Real hmax_all = 0;
+        for (std::size_t i = 0; i < total; ++i) hmax_all = std::max(hmax_all, m_h[i]);
+        const Real radius = support * hmax_all;
+        const bool gradh = m_set.scheme == Scheme::gradh;
+        const bool ideal = m_set.eos == Eos::ideal;
+        const Real beta = m_set.beta;
+        const Real alpha_u = ideal ? m_set.alpha_u : Real(0);
+        std::size_t pairs = 0;
+        const auto n = static_cast<std::ptrdiff_t>(m_n);
+        Real dt_min = std::numeric_limits<Real>::infinity();
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs) reduction(min : dt_min)
+        for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+            const auto i = std::size_t(ii);
+            const Vec<D> xi = m_x[i], vi = m_v[i];
+            const Real hi = m_h[i], rhoi = m_rho[i], pi = m_p[i], ci = m_c[i], ei = m_e[i];
+            const Real vci = m_visc[i];
+            const Real pi_term = gradh ? pi / (m_omega[i] * rhoi * rhoi) : pi / (rhoi * rhoi);
+            Vec<D> acc{};
+            Real de_press = 0, de_diss = 0;
+            Real vsig_max = 2 * ci;
+            std::size_t local_pairs = 0;
+            m_search.for_each_neighbour(xi, radius, [&](std::size_t j, const Vec<D> &dx) {
+                if (j == i) return;
+                const Real hj = m_h[j];
+                const Real r2 = norm2(dx);
+                const Real reach = support * std::max(hi, hj);
+                if (r2 >= reach * reach) return;
+                const Real r = std::sqrt(r2);
+                ++local_pairs;
+                const Real gi = K::grad_factor(r, hi);
+                const Real gj = K::grad_factor(r, hj);
+                const Real mj = m_m[j];
+                const Real rhoj = m_rho[j];
+                const Vec<D> dv = vi - m_v[j];
+                const Real vdx = dot(dv, dx);
+                const Real pj_term =
+                    gradh ? m_p[j] / (m_omega[j] * rhoj * rhoj) : m_p[j] / (rhoj * rhoj);
+                const Real gbar = Real(0.5) * (gi + gj);
+                if (gradh) {
+                    acc -= (mj * (pi_term * gi + pj_term * gj)) * dx;
+                    de_press += mj * pi_term * gi * vdx;
+                } else {
+                    acc -= (mj * (pi_term + pj_term) * gbar) * dx;
+                    de_press += mj * pj_term * gbar * vdx;
+                }
+                const Real rhobar = Real(0.5) * (rhoi + rhoj);
+                const Real w = r > 0 ? vdx / r : Real(0);
+                const Real mu = std::min(w, Real(0));
+                const Real vsig = ci + m_c[j] - beta * mu;
+                vsig_max = std::max(vsig_max, vsig);
+                if (mu < 0) {
+                    const Real alpha_ij = Real(0.5) * (vci + m_visc[j]);
+                    const Real visc = -Real(0.5) * alpha_ij * vsig * mu / rhobar;
+                    acc -= (mj * visc * gbar) * dx;
+                    de_diss += Real(0.5) * mj * visc * gbar * vdx;
+                }
+                if (alpha_u > 0) {
+                    const Real vsig_u = std::sqrt(std::abs(pi - m_p[j]) / rhobar);
+                    de_diss += alpha_u * mj * vsig_u * (ei - m_e[j]) / rhobar * gbar * r;
+                }
+            });
+            pairs += local_pairs;
+            m_a[i] = acc;
+            m_de[i] = de_press + de_diss;
+            m_vsig[i] = vsig_max;
+            Real dti = m_set.cfl * hi / vsig_max;
+            const Real amag = norm(acc);
+            if (amag > 0) dti = std::min(dti, m_set.force_factor * std::sqrt(hi / amag));
+            dt_min = std::min(dt_min, dti);
+        }
+        m_stats.force_pairs = pairs;
+        m_dt_next = dt_min;
+        drop_ghosts();
+        m_h.resize(m_n);
+    }
+
+    /// Time-dependent viscosity switch, applied after the step with the new div v.
+    void update_switch(Real dt) {
+        if (m_set.viscosity_switch == ViscositySwitch::none || !(dt > 0)) return;
+        const Real amax = m_set.alpha, amin = m_set.alpha_min;
+        for (std::size_t i = 0; i < m_n; ++i) {
+            const Real tau = m_h[i] / (m_set.decay_length * std::max(m_c[i], Real(1e-300)));
+            Real &a = m_alpha[i];
+            if (m_set.viscosity_switch == ViscositySwitch::morris_monaghan) {
+                // d alpha/dt = -(alpha - alpha_min)/tau + max(-div v, 0)(alpha_max - alpha),
+                // integrated implicitly so that it stays in [alpha_min, alpha_max].
+                const Real s = std::max(-m_divv[i], Real(0));
+                a = (a + dt * (amin / tau + s * amax)) / (1 + dt * (1 / tau + s));
+            } else {
+                // Cullen & Dehnen (2010) as simplified by Price et al. (2018): the shock
+                // indicator is the rate of compression growth.
+                const Real ddivv = (m_divv[i] - m_divv_old[i]) / dt;
+                const Real A = m_divv[i] < 0 ? std::max(-ddivv, Real(0)) : Real(0);
+                const Real h2a = m_h[i] * m_h[i] * A;
+                const Real aloc = amax * h2a / (h2a + m_c[i] * m_c[i]);
+                if (aloc > a)
+                    a = aloc;
+                else
+                    a = aloc + (a - aloc) * std::exp(-dt / tau);
+                a = std::clamp(a, amin, amax);
+                m_divv_old[i] = m_divv[i];
+            }
+        }
+    }
+
+    void check_finite() const {
+        auto fail = [&](std::size_t i, const char *field) {
+            throw RunError(fmt::format("sph: non-finite {} of particle {} at step {}, t = {}",
+                                       field, m_id[i], m_step, m_t));
+        };
+        for (std::size_t i = 0; i < m_n; ++i) {
+            for (int a = 0; a < D; ++a) {
+                if (!std::isfinite(m_x[i][a])) fail(i, "position");
+                if (!std::isfinite(m_v[i][a])) fail(i, "velocity");
+            }
+            if (!std::isfinite(m_e[i])) fail(i, "internal energy");
+            if (!std::isfinite(m_rho[i]) || !(m_rho[i] > 0)) fail(i, "density");
+            if (!std::isfinite(m_h[i])) fail(i, "smoothing length");
+            if (!std::isfinite(m_p[i])) fail(i, "pressure");
+        }
+        if (!std::isfinite(m_dt_next) || !(m_dt_next > 0))
+            throw RunError(
+                fmt::format("sph: non-finite time step at step {}, t = {}", m_step, m_t));
+    }
+
+    Settings m_set;
+    Box<D> m_box;
+    std::array<Boundary, D> m_boundary;
+    std::size_t m_n = 0; ///< real particles; entries beyond are mirror particles
+    std::vector<Vec<D>> m_x, m_v, m_a, m_v_half;
+    std::vector<Real> m_m, m_e, m_e_half, m_h, m_rho, m_omega, m_p, m_c, m_de, m_vsig;
+    std::vector<Real> m_divv, m_curlv, m_divv_old, m_alpha, m_balsara, m_visc;
+    std::vector<ParticleId> m_id;
+    std::vector<std::size_t> m_source;
+    S m_search;
+    Real m_t = 0;
+    Real m_dt_next = 0;
+    long m_step = 0;
+    bool m_sort_pending = true;
+    StepStats m_stats;
+};
+
+} // namespace particula::sph

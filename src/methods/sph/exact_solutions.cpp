@@ -1,0 +1,76 @@
+#include "exact_solutions.hpp"
+
+#include <cmath>
+
+namespace particula::sph {
+
+ExactSolution riemann_exact(const Primitive &, const Primitive &, Real, Real, Real lo, Real hi) {
+    ExactSolution ex;
+    ex.lo = lo;
+    ex.hi = hi;
+    return ex;
+}
+
+ExactSolution sedov_exact(int, Real, Real, Real, std::array<Real, 3> centre) {
+    ExactSolution ex;
+    ex.geometry = ExactSolution::Geometry::radial;
+    ex.velocity = ExactSolution::Velocity::radial;
+    ex.centre = centre;
+    return ex;
+}
+
+ExactSolution noh_exact(int dim, Real rho, Real speed, Real gamma, std::array<Real, 3> centre,
+                        Real r_max) {
+    ExactSolution ex;
+    ex.geometry = ExactSolution::Geometry::radial;
+    ex.velocity = ExactSolution::Velocity::radial;
+    ex.centre = centre;
+    ex.lo = 0;
+    ex.hi = r_max;
+    ex.at = [=](Real r, Real t) {
+        ExactState s;
+        const Real rs = Real(0.5) * (gamma - 1) * speed * t;
+        if (r < rs) {
+            s.rho = rho * std::pow((gamma + 1) / (gamma - 1), Real(dim));
+            s.v = 0;
+            s.e = Real(0.5) * speed * speed;
+            s.p = (gamma - 1) * s.rho * s.e;
+        } else {
+            s.rho = r > 0 ? rho * std::pow(1 + speed * t / r, Real(dim - 1)) : rho;
+            s.v = -speed;
+            s.p = 0;
+            s.e = 0;
+        }
+        return s;
+    };
+    return ex;
+}
+
+ExactSolution gresho_exact(Real rho, Real p_offset, std::array<Real, 3> centre) {
+    ExactSolution ex;
+    ex.geometry = ExactSolution::Geometry::radial;
+    ex.velocity = ExactSolution::Velocity::azimuthal;
+    ex.centre = centre;
+    ex.lo = 0;
+    ex.hi = 0.5;
+    ex.has_energy = false;
+    ex.at = [=](Real r, Real) {
+        ExactState s;
+        s.rho = rho;
+        if (r < 0.2) {
+            s.v = 5 * r;
+            s.p = 5 + 12.5 * r * r;
+        } else if (r < 0.4) {
+            s.v = 2 - 5 * r;
+            s.p = 9 + 12.5 * r * r - 20 * r + 4 * std::log(r / 0.2);
+        } else {
+            s.v = 0;
+            s.p = 3 + 4 * std::log(2.0);
+        }
+        s.p = rho * s.p + p_offset; // dp/dr = rho v^2/r for any rho
+        return s;
+    };
+    return ex;
+}
+
+} // namespace particula::sph

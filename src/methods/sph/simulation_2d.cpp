@@ -1,0 +1,9 @@
+// The SPH method in 2D: every kernel instantiated here, so the dimensions compile in parallel.
+#include "simulation_impl.hpp"
+
+namespace particula::sph {
+
+template std::unique_ptr<Simulation> make_simulation<2>(InitialData<2>, const Settings &,
+                                                        kernels::KernelKind, ExactSolution);
+
+} // namespace particula::sph

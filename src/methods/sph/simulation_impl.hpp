@@ -1,0 +1,170 @@
+#pragma once
+// SphSimulation<D, K>: the Solver behind the Simulation interface, with snapshots, totals and
+// errors against the exact solution.  Included by simulation_{1,2,3}d.cpp only.
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "particula/kernels/kernels.hpp"
+#include "particula/methods/sph/simulation.hpp"
+#include "particula/methods/sph/solver.hpp"
+#include "particula/neighbours/cell_list.hpp"
+
+namespace particula::sph {
+
+template <int D, class K>
+class SphSimulation final : public Simulation {
+public:
+    SphSimulation(InitialData<D> initial, const Settings &settings, ExactSolution exact)
+        : m_solver(std::move(initial), settings), m_exact(std::move(exact)) {}
+
+    int dimension() const override { return D; }
+    Real time() const override { return m_solver.time(); }
+    std::size_t particle_count() const override { return m_solver.size(); }
+    Real step(Real t_stop) override { return m_solver.step(t_stop); }
+
+    Snapshot snapshot() const override {
+        Snapshot s;
+        const auto &box = m_solver.box();
+        s.time = time();
+        s.dimension = D;
+        for (int a = 0; a < D; ++a) {
+            s.box_lo[std::size_t(a)] = box.lo[a];
+            s.box_size[std::size_t(a)] = box.length(a);
+            s.periodic[std::size_t(a)] = box.periodic[std::size_t(a)];
+        }
+        const std::size_t n = m_solver.size();
+        const auto x = m_solver.x();
+        const auto v = m_solver.v();
+        s.coordinates.resize(n);
+        s.velocities.resize(n);
+        s.ids.assign(m_solver.ids().begin(), m_solver.ids().end());
+        for (std::size_t i = 0; i < n; ++i) {
+            s.coordinates[i] = pad3(x[i]);
+            s.velocities[i] = pad3(v[i]);
+        }
+        auto col = [&](const char *h5, const char *csv, const char *what, std::span<const Real> f) {
+            s.fields.push_back({h5, csv, what, std::vector<Real>(f.begin(), f.end())});
+        };
+        col("Masses", "m", "particle mass", m_solver.m());
+        col("Densities", "rho", "density by kernel summation", m_solver.rho());
+        col("InternalEnergies", "e", "specific internal energy", m_solver.e());
+        col("Pressures", "p", "pressure", m_solver.p());
+        col("SmoothingLengths", "h", "smoothing length h = eta (m/rho)^(1/D)", m_solver.h());
+        col("ViscosityParameters", "alpha", "artificial viscosity parameter", m_solver.alpha());
+        if (m_exact.at) s.curves.push_back({"exact", exact_curve()});
+        const auto &set = m_solver.settings();
+        s.scheme = {{"Scheme", to_string(set.scheme)},
+                    {"Kernel", K::name},
+                    {"Eta", fmt::format("{}", set.eta)},
+                    {"Gamma", fmt::format("{}", set.gamma)},
+                    {"EOS", set.eos == Eos::ideal ? "ideal" : "isothermal"},
+                    {"ViscosityAlpha", fmt::format("{}", set.alpha)},
+                    {"ViscositySwitch", to_string(set.viscosity_switch)},
+                    {"Balsara", set.balsara ? "yes" : "no"},
+                    {"ConductivityAlpha", fmt::format("{}", set.alpha_u)}};
+        return s;
+    }
+
+    std::vector<Total> totals() const override {
+        std::vector<Total> t;
+        t.emplace_back("mass", m_solver.total_mass());
+        const auto p = m_solver.total_momentum();
+        const char *names[3] = {"momentum_x", "momentum_y", "momentum_z"};
+        for (int a = 0; a < D; ++a) t.emplace_back(names[a], p[a]);
+        const Real ek = m_solver.kinetic_energy(), eu = m_solver.thermal_energy();
+        t.emplace_back("energy", ek + eu);
+        t.emplace_back("kinetic_energy", ek);
+        t.emplace_back("thermal_energy", eu);
+        return t;
+    }
+
+    /// L1 = mean over particles of |f_i - f_exact(x_i)| (PySPH's convention), L2 the root mean
+    /// square, Linf the maximum; x_i is the x coordinate (tubes) or the distance to the centre.
+    std::vector<FieldError> errors() const override {
+        if (!m_exact.at) return {};
+        const std::size_t n = m_solver.size();
+        const auto x = m_solver.x();
+        const auto v = m_solver.v();
+        const auto rho = m_solver.rho();
+        const auto p = m_solver.p();
+        const auto e = m_solver.e();
+        const char *vname = m_exact.velocity == ExactSolution::Velocity::x        ? "vx"
+                            : m_exact.velocity == ExactSolution::Velocity::radial ? "v"
+                                                                                  : "vphi";
+        std::vector<FieldError> out{{"rho"}, {vname}};
+        if (m_exact.has_energy) {
+            out.push_back({"p"});
+            out.push_back({"e"});
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            Real coord = 0, vel = 0;
+            local_coordinates(x[i], v[i], coord, vel);
+            const ExactState ex = m_exact.at(coord, time());
+            const Real diff[4] = {rho[i] - ex.rho, vel - ex.v, p[i] - ex.p, e[i] - ex.e};
+            for (std::size_t k = 0; k < out.size(); ++k) {
+                const Real d = std::abs(diff[k]);
+                out[k].l1 += d;
+                out[k].l2 += d * d;
+                out[k].linf = std::max(out[k].linf, d);
+            }
+        }
+        for (auto &f : out) {
+            f.l1 /= Real(n);
+            f.l2 = std::sqrt(f.l2 / Real(n));
+        }
+        return out;
+    }
+
+    const Solver<D, K, neighbours::CellList<D>> &solver() const { return m_solver; }
+
+private:
+    void local_coordinates(const Vec<D> &x, const Vec<D> &v, Real &coord, Real &vel) const {
+        if (m_exact.geometry == ExactSolution::Geometry::along_x) {
+            coord = x[0];
+            vel = v[0];
+            return;
+        }
+        Vec<D> c;
+        for (int a = 0; a < D; ++a) c[a] = m_exact.centre[std::size_t(a)];
+        const Vec<D> d = m_solver.box().separation(x, c);
+        coord = norm(d);
+        if (m_exact.velocity == ExactSolution::Velocity::azimuthal) {
+            if constexpr (D == 2)
+                vel = coord > 0 ? (d[0] * v[1] - d[1] * v[0]) / coord : 0;
+            else
+                vel = 0;
+        } else {
+            vel = coord > 0 ? dot(d, v) / coord : 0;
+        }
+    }
+
+    Table exact_curve() const {
+        const bool radial = m_exact.geometry == ExactSolution::Geometry::radial;
+        Table t({radial ? "r" : "x", "rho",
+                 m_exact.velocity == ExactSolution::Velocity::x ? "vx" : "v", "p", "e"});
+        const int samples = 2001;
+        for (int k = 0; k < samples; ++k) {
+            const Real c = m_exact.lo + (m_exact.hi - m_exact.lo) * Real(k) / Real(samples - 1);
+            const ExactState s = m_exact.at(c, time());
+            t.add_row({c, s.rho, s.v, s.p, s.e});
+        }
+        return t;
+    }
+
+    Solver<D, K, neighbours::CellList<D>> m_solver;
+    ExactSolution m_exact;
+};
+
+template <int D>
+std::unique_ptr<Simulation> make_simulation(InitialData<D> initial, const Settings &settings,
+                                            kernels::KernelKind kernel, ExactSolution exact) {
+    return kernels::with_kernel<D>(kernel, [&](auto k) -> std::unique_ptr<Simulation> {
+        using Kern = decltype(k);
+        return std::make_unique<SphSimulation<D, Kern>>(std::move(initial), settings,
+                                                        std::move(exact));
+    });
+}
+
+} // namespace particula::sph

@@ -1,0 +1,1 @@
+particula_add_tests(LABEL slow DEPENDS particula::sph TIMEOUT 3600)
