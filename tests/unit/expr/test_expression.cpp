@@ -91,6 +91,13 @@ TEST(ExpressionValues, MatchTheStandardLibrary) {
         {"if(x <= 0.5, 1, 2)", [](Real x) { return x <= 0.5 ? 1.0 : 2.0; }},
         {"exp(1)*e - e^2", [](Real) { return std::exp(1.0) * std::numbers::e - std::exp(2.0); }},
         {"x*(x*(x + 2) - 1) + 3", [](Real x) { return x * (x * (x + 2) - 1) + 3; }},
+        {"1 + (x > 0 ? x*(x + 1) : (x < -1 ? 2 : x^2))*(x + 2)",
+         [](Real x) { return 1 + (x > 0 ? x * (x + 1) : (x < -1 ? 2 : x * x)) * (x + 2); }},
+        {"max(min(x, 1), -1) - hypot(x, sin(x))/(2 + atan2(x, 1 + x*x))",
+         [](Real x) {
+             return std::max(std::min(x, 1.0), -1.0) -
+                    std::hypot(x, std::sin(x)) / (2 + std::atan2(x, 1 + x * x));
+         }},
     };
     for (const auto &c : cases) {
         const Expression e = Expression::parse(c.text, {"x"});
@@ -159,6 +166,9 @@ TEST(ExpressionValues, Constants) {
     EXPECT_TRUE(c.independent_of(0));
     EXPECT_EQ(c(123.0), 2.0);
     EXPECT_EQ(c.jet(0.5), (Jet{2.0, 0.0, 0.0, 0.0}));
+    // A constant condition keeps only its branch; 0*x still uses x.
+    EXPECT_TRUE(Expression::parse("1 < 2 ? 3 : x", {"x"}).is_constant());
+    EXPECT_FALSE(Expression::parse("0*x", {"x"}).is_constant());
 }
 
 TEST(ExpressionValues, DefaultIsZero) {
