@@ -1,7 +1,8 @@
 // Expression evaluation: particula's bytecode interpreter against muparser's on the same
 // velocity field, with the compiled C++ function as the floor.  Each iteration evaluates a
 // whole array of points, as a method does for its particles.
-//   bench_expression --benchmark_format=json > bench_expression.json
+// muparser's bulk mode runs on OpenMP threads: compare one core with OMP_NUM_THREADS=1.
+//   OMP_NUM_THREADS=1 bench_expression --benchmark_format=json > bench_expression.json
 #include <benchmark/benchmark.h>
 
 #include <cmath>
