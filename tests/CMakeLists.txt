@@ -8,3 +8,5 @@ foreach(label unit verification slow)
     endif()
   endforeach()
 endforeach()
+
+add_subdirectory(cli)

@@ -1,0 +1,4 @@
+# End-to-end tests of the particula program, as a user runs it.
+add_test(NAME cli.errors COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_errors.sh" $<TARGET_FILE:particula>)
+add_test(NAME cli.main_job COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_main_job.sh" $<TARGET_FILE:particula>)
+set_tests_properties(cli.errors cli.main_job PROPERTIES LABELS unit TIMEOUT 300)

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Bad input gives one line on stderr naming the file and key, exit status 2, and no output.
+set -u
+particula=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+passed=0
+
+expect_input_error() { # description, expected text, args...
+  local what=$1 text=$2
+  shift 2
+  local out="$tmp/out"
+  rm -rf "$out"
+  "$particula" "$@" >"$tmp/stdout" 2>"$tmp/stderr"
+  local rc=$?
+  local lines
+  lines=$(wc -l <"$tmp/stderr")
+  if [[ $rc -ne 2 ]]; then
+    echo "FAIL $what: exit status $rc, expected 2"; cat "$tmp/stderr"; failures=$((failures + 1)); return
+  fi
+  if [[ $lines -ne 1 ]]; then
+    echo "FAIL $what: $lines lines on stderr, expected 1"; cat "$tmp/stderr"; failures=$((failures + 1)); return
+  fi
+  if ! grep -qF -- "$text" "$tmp/stderr"; then
+    echo "FAIL $what: message lacks '$text'"; cat "$tmp/stderr"; failures=$((failures + 1)); return
+  fi
+  if [[ -e "$out" ]]; then
+    echo "FAIL $what: output directory was created"; failures=$((failures + 1)); return
+  fi
+  echo "ok   $what: $(cat "$tmp/stderr")"
+  passed=$((passed + 1))
+}
+
+case=continuity_sine
+o=(--output "$tmp/out")
+expect_input_error "unknown key" "time.edn" run $case "${o[@]}" --set time.edn=1
+expect_input_error "wrong type" "particles.count" run $case "${o[@]}" --set 'particles.count="ten"'
+expect_input_error "negative count" "particles.count" run $case "${o[@]}" --set particles.count=-5
+expect_input_error "zero count" "particles.count" run $case "${o[@]}" --set particles.count=0
+expect_input_error "bad expression" "velocity.v" run $case "${o[@]}" --set 'velocity.v="sin(x"'
+expect_input_error "unknown name in expression" "velocity.v" run $case "${o[@]}" --set 'velocity.v="sin(y)"'
+expect_input_error "negative end time" "time.end" run $case "${o[@]}" --set time.end=-1
+expect_input_error "unknown method" "method" run $case "${o[@]}" --set method=nonsense
+expect_input_error "missing file" "nofile.toml" run "$tmp/nofile.toml" "${o[@]}"
+expect_input_error "unknown case" "no_such_case" run no_such_case "${o[@]}"
+printf 'method = "characteristics"\n[time\nend = 1\n' >"$tmp/bad.toml"
+expect_input_error "TOML syntax" "bad.toml" run "$tmp/bad.toml" "${o[@]}"
+expect_input_error "unwritable output" "/proc/particula" run $case --output /proc/particula/out
+expect_input_error "missing argument" "case" run
+expect_input_error "bad option value" "threads" run $case "${o[@]}" --threads -3
+
+echo "$passed passed, $failures failed"
+[[ $failures -eq 0 ]]
