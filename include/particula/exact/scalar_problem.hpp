@@ -1,0 +1,54 @@
+#pragma once
+// A scalar conservation-law case as both the particle method and the finite-volume reference
+// read it from a case file, with its exact solution where one is known.  Keys:
+//   equation.flux      "burgers" | "traffic" | "quartic" | "buckley_leverett" | expression in u
+//   equation.a         Buckley-Leverett parameter (default 0.5)
+//   domain.xmin, domain.xmax, domain.periodic (default false)
+//   domain.left, domain.right   "outflow" | "inflow" (bounded domains; default outflow)
+//   domain.left_value, domain.right_value   inflow values (default: the initial data there)
+//   initial.kind       "expression" (default) | "riemann"
+//   initial.u          expression in x; initial.jumps = [x...] lists its discontinuities
+//   initial.left, initial.right, initial.x0   the Riemann data
+//   exact.kind         "auto" (default) | "riemann" | "lax_oleinik" | "none"
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "particula/core/types.hpp"
+#include "particula/exact/scalar_hopf.hpp"
+#include "particula/exact/scalar_riemann.hpp"
+#include "particula/flux/flux.hpp"
+#include "particula/io/config.hpp"
+
+namespace particula::exact {
+
+enum class ScalarBoundary { periodic, outflow, inflow };
+
+struct ScalarProblem {
+    flux::Flux flux;
+    Real xmin = 0, xmax = 1;
+    ScalarBoundary left = ScalarBoundary::outflow, right = ScalarBoundary::outflow;
+    Real left_value = 0, right_value = 0;
+    std::function<Real(Real)> u0; ///< initial data (periodic: wrapped into [xmin, xmax))
+    std::vector<Real> jumps;      ///< sorted discontinuities of u0
+    Real u_min = 0, u_max = 0;    ///< range of u0 (sampled, with the jump limits)
+    std::optional<ScalarRiemann> riemann;
+    std::optional<ScalarHopf> lax_oleinik;
+
+    bool periodic() const { return left == ScalarBoundary::periodic; }
+    Real length() const { return xmax - xmin; }
+    /// u0 just left and right of x (equal to u0(x) away from the jumps).
+    Real left_limit(Real x) const;
+    Real right_limit(Real x) const;
+
+    bool has_exact() const { return riemann.has_value() || lax_oleinik.has_value(); }
+    Real exact(Real x, Real t) const;
+    /// Shock positions of the exact solution in [xmin, xmax] at time t.
+    std::vector<Real> exact_shocks(Real t) const;
+};
+
+/// Reads the keys above; throws InputError through cfg.fail with the key and what is allowed.
+ScalarProblem read_scalar_problem(io::Config &cfg);
+
+} // namespace particula::exact

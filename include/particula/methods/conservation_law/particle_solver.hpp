@@ -1,0 +1,167 @@
+#pragma once
+// The exactly conservative particle method for 1D scalar conservation laws u_t + f(u)_x = 0 of
+// Y. Farjoun and B. Seibold, An exactly conservative particle method for one dimensional scalar
+// conservation laws, J. Comput. Phys. 228 (2009) 5298-5315 (arXiv:0809.0726).
+//
+// Particles (x_i, u_i) move exactly on characteristics, x_i(t) = X_i + f'(u_i) t.  Between
+// neighbours the solution is the similarity interpolant (f'(u) linear in x), whose area is
+// (x2 - x1) a(u1, u2).  Time stepping is event driven: every neighbour pair has one event, a
+// collision (f'(u_i) > f'(u_j)) or the moment its gap reaches d_max (f'(u_i) < f'(u_j)); the events
+// sit in a priority queue and only the pairs around an event are rescheduled, so a run costs
+// O(N log N).  Two shock treatments:
+//  - merge (the 2009 paper): colliding particles are replaced by one particle whose value keeps
+//    the area over its two neighbours (eq. 16), marked as a shock particle; before output the
+//    shock is located by conserving the area over [x1, x3] with constant states (Sect. 5).
+//  - track: colliding particles pass each other and the chain becomes multivalued; the shocks
+//    are the points where the Lax-Oleinik functional G(x) = int u dx along the chain (exactly the
+//    cumulative signed area) is crossed by a later branch, so each shock carries the left and
+//    right states of the neighbouring interpolants, moves with the Rankine-Hugoniot speed, hides
+//    (absorbs) the particles it overtakes, and shocks that meet become one.  Convex or concave
+//    flux only.
+// Both conserve the total (signed) area to round-off.
+#include <cstddef>
+#include <cstdint>
+#include <queue>
+#include <vector>
+
+#include "particula/core/types.hpp"
+#include "particula/flux/flux.hpp"
+
+namespace particula::conservation_law {
+
+enum class ShockTreatment { merge, track };
+enum class Boundary { periodic, outflow, inflow };
+
+struct SolverSettings {
+    flux::Flux flux;
+    Real lo = 0;
+    Real hi = 1;
+    Boundary left = Boundary::periodic;
+    Boundary right = Boundary::periodic;
+    Real left_value = 0;  ///< inflow value at lo
+    Real right_value = 0; ///< inflow value at hi
+    Real d_max = 0;       ///< a spreading gap is split when it reaches d_max (> 0)
+    ShockTreatment shocks = ShockTreatment::merge;
+};
+
+/// A point of a piecewise solution: consecutive nodes with x1 < x2 bound a similarity
+/// interpolant, equal x a jump.
+struct Node {
+    Real x;
+    Real u;
+};
+
+struct SolverCounters {
+    std::size_t events = 0;
+    std::size_t merges = 0;
+    std::size_t insertions = 0;
+    std::size_t removals = 0;
+    std::size_t entropy_fixes = 0;
+};
+
+class ParticleSolver {
+public:
+    /// `x` sorted (equal neighbours make a jump), inside [lo, hi] (periodic: [lo, hi)).
+    /// Throws InputError for bad settings or data.
+    ParticleSolver(SolverSettings settings, const std::vector<Real> &x, const std::vector<Real> &u);
+
+    Real time() const { return m_t; }
+    std::size_t size() const { return m_count; }
+
+    /// Process the next event (and those at the same instant) or stop at t_stop, whichever comes
+    /// first; returns the time advanced.
+    Real advance(Real t_stop);
+
+    struct Particles {
+        std::vector<Real> x; ///< periodic: wrapped into [lo, hi)
+        std::vector<Real> u;
+        std::vector<Real> shock; ///< 1 for merged (merge) or overtaken (track) particles
+        std::vector<ParticleId> id;
+    };
+    /// The particles in chain order.
+    Particles particles() const;
+
+    /// The single-valued solution on [lo, hi] with shocks located (merge: area-conserving
+    /// post-processing; track: the Lax-Oleinik envelope).
+    std::vector<Node> reconstruction() const;
+
+    /// Sum of (x_{i+1} - x_i) a(u_i, u_{i+1}) over the chain (one period when periodic).
+    Real chain_area() const;
+    /// chain_area plus the area removed at outflow boundaries minus the area brought in at inflow
+    /// boundaries: constant up to round-off.
+    Real conserved_area() const { return chain_area() + m_removed_area - m_added_area; }
+    Real total_variation() const;
+
+    const SolverCounters &counters() const { return m_counters; }
+    const SolverSettings &settings() const { return m_settings; }
+
+private:
+    static constexpr std::size_t none = static_cast<std::size_t>(-1);
+    enum class EventKind : int { insert = 0, merge = 1, inflow_left = 2, inflow_right = 3 };
+    struct Event {
+        Real time;
+        EventKind kind;
+        std::size_t i, j;
+        std::uint64_t vi, vj;
+    };
+    struct Later {
+        bool operator()(const Event &a, const Event &b) const {
+            return a.time > b.time || (a.time == b.time && int(a.kind) > int(b.kind));
+        }
+    };
+
+    bool periodic() const { return m_settings.left == Boundary::periodic; }
+    Real period() const { return m_settings.hi - m_settings.lo; }
+    Real pos(std::size_t i) const { return m_X[i] + m_c[i] * m_t; }
+    bool wraps(std::size_t i) const { return periodic() && m_next[i] == m_head; }
+    /// Position of next(i) (prev(i)) in the frame of i.
+    Real pos_next(std::size_t i) const { return pos(m_next[i]) + (wraps(i) ? period() : 0); }
+    Real pos_prev(std::size_t i) const {
+        return pos(m_prev[i]) - (periodic() && i == m_head ? period() : 0);
+    }
+    bool has_next(std::size_t i) const { return m_next[i] != none; }
+    bool has_prev(std::size_t i) const { return m_prev[i] != none; }
+
+    std::size_t new_slot();
+    void set_state(std::size_t i, Real x, Real u);
+    void touch(std::size_t i) { ++m_version[i]; }
+    void erase(std::size_t i);
+    std::size_t insert_after(std::size_t i, Real x, Real u);
+
+    void schedule_pair(std::size_t i);
+    void schedule_inflow();
+    bool valid(const Event &e) const;
+    void process(const Event &e);
+    void merge(std::size_t i);
+    void split(std::size_t i); ///< insert a particle in the middle of the gap after i
+    void prune_ends();
+    Real solve_merge(Real xp, Real up, bool with_p, Real xm, Real xq, Real uq, bool with_q,
+                     Real area, Real ui, Real uj) const;
+
+    /// Chain nodes in order; periodic: three periods around [lo, hi), with the ring's shock flags
+    /// and, for track, the envelope functional G at each node.
+    void chain(std::vector<Node> &nodes, std::vector<char> &flags) const;
+    std::vector<Node> merge_reconstruction() const;
+    std::vector<Node> track_reconstruction() const;
+    std::vector<Node> clip(const std::vector<Node> &nodes) const;
+
+    SolverSettings m_settings;
+    Real m_t = 0;
+    std::vector<Real> m_X, m_u, m_c;
+    std::vector<std::size_t> m_next, m_prev;
+    std::vector<std::uint64_t> m_version;
+    std::vector<char> m_alive, m_shock;
+    std::vector<ParticleId> m_id;
+    std::vector<std::size_t> m_free;
+    std::size_t m_head = none, m_tail = none, m_count = 0;
+    ParticleId m_next_id = 1;
+    Real m_removed_area = 0, m_added_area = 0;
+    bool m_convex = true;
+    std::priority_queue<Event, std::vector<Event>, Later> m_queue;
+    SolverCounters m_counters;
+};
+
+/// Area of a piecewise solution: sum of (x_{k+1} - x_k) a(u_k, u_{k+1}).
+Real area(const flux::Flux &flux, const std::vector<Node> &nodes);
+
+} // namespace particula::conservation_law

@@ -1,0 +1,160 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "particula/io/config.hpp"
+#include "particula/methods/conservation_law/factory.hpp"
+#include "particula/methods/conservation_law/simulation.hpp"
+
+using particula::Real;
+using namespace particula::conservation_law;
+
+namespace {
+
+std::unique_ptr<particula::Simulation> make(const std::string &text) {
+    auto cfg = particula::io::Config::from_string(text);
+    return make_conservation_law(cfg);
+}
+
+std::string riemann_case(const char *flux, Real ul, Real ur, const char *shocks, int n = 50) {
+    return fmt::format(R"toml(
+[equation]
+flux = "{}"
+[domain]
+xmin = -1
+xmax = 1
+[initial]
+kind = "riemann"
+left = {}
+right = {}
+x0 = 0.1
+[particles]
+count = {}
+[conservation_law]
+shocks = "{}"
+)toml",
+                       flux, ul, ur, n, shocks);
+}
+
+void run_to(particula::Simulation &sim, Real t) {
+    while (sim.time() < t) sim.step(t);
+}
+
+} // namespace
+
+// Remark 19 of Farjoun & Seibold: Riemann problems are solved exactly (shocks after location).
+class RiemannExact
+    : public ::testing::TestWithParam<std::tuple<const char *, Real, Real, const char *>> {};
+
+TEST_P(RiemannExact, InterpolantMatchesToRoundOff) {
+    const auto [flux, ul, ur, shocks] = GetParam();
+    auto sim = make(riemann_case(flux, ul, ur, shocks));
+    for (Real t : {0.05, 0.2, 0.3}) {
+        run_to(*sim, t);
+        ASSERT_DOUBLE_EQ(sim->time(), t);
+        const auto e = sim->errors();
+        ASSERT_EQ(e.size(), 1u);
+        ASSERT_TRUE(std::isfinite(e[0].l1));
+        EXPECT_LT(e[0].l1, 1e-12) << flux << " " << ul << " " << ur << " " << shocks << " t=" << t;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BurgersAndTraffic, RiemannExact,
+    ::testing::Values(std::tuple{"burgers", 1.0, -0.5, "merge"},
+                      std::tuple{"burgers", 1.0, -0.5, "track"},
+                      std::tuple{"burgers", -0.5, 1.0, "merge"}, // transonic rarefaction
+                      std::tuple{"burgers", 0.2, 1.0, "merge"},
+                      std::tuple{"burgers", 0.2, 1.0, "track"},
+                      std::tuple{"traffic", 0.2, 0.9, "merge"}, // red light: shock
+                      std::tuple{"traffic", 0.2, 0.9, "track"},
+                      std::tuple{"traffic", 0.9, 0.1, "merge"}, // green light: fan
+                      std::tuple{"traffic", 0.9, 0.1, "track"}));
+
+TEST(ParticleSolver, PeriodicAreaIsConservedThroughMergesAndInsertions) {
+    for (const char *shocks : {"merge", "track"}) {
+        auto sim = make(fmt::format(R"toml(
+[equation]
+flux = "burgers"
+[domain]
+xmin = -1
+xmax = 1
+periodic = true
+[initial]
+u = "0.5 + sin(pi*x)"
+[particles]
+count = 80
+[conservation_law]
+shocks = "{}"
+)toml",
+                                    shocks));
+        const Real m0 = sim->totals()[0].second;
+        ASSERT_NEAR(m0, 1.0, 1e-3); // the trapezoid-like initial sampling of mean 1/2 on [-1,1)
+        auto *cl = dynamic_cast<ConservationLawSimulation *>(sim.get());
+        ASSERT_NE(cl, nullptr);
+        while (sim->time() < 2.0) {
+            sim->step(2.0);
+            const Real m = sim->totals()[0].second;
+            ASSERT_TRUE(std::isfinite(m));
+            ASSERT_NEAR(m, m0, 1e-13 * std::abs(m0)) << shocks << " t=" << sim->time();
+        }
+        if (std::string(shocks) == "merge") {
+            EXPECT_GT(cl->solver().counters().merges, 10u);
+        }
+        EXPECT_GT(cl->solver().counters().insertions, 10u);
+        // The reconstruction (shocks located) keeps the same area.
+        EXPECT_NEAR(area(cl->problem().flux, cl->solver().reconstruction()), m0, 1e-12);
+    }
+}
+
+TEST(ParticleSolver, TotalVariationNeverIncreases) {
+    std::vector<Real> x, u;
+    const int n = 100;
+    for (int k = 0; k < n; ++k) {
+        x.push_back(Real(k) / n);
+        u.push_back(0.5 + 0.4 * std::sin(2 * M_PI * x.back()) +
+                    0.2 * std::cos(6 * M_PI * x.back()));
+    }
+    SolverSettings s;
+    s.flux = particula::flux::Flux::quartic();
+    s.lo = 0;
+    s.hi = 1;
+    s.d_max = 4.0 / 3.0 / n;
+    ParticleSolver solver(s, x, u);
+    Real tv = solver.total_variation();
+    while (solver.time() < 20) {
+        solver.advance(20);
+        const Real now = solver.total_variation();
+        ASSERT_LE(now, tv * (1 + 1e-14)) << "t=" << solver.time();
+        tv = now;
+    }
+    EXPECT_GT(solver.counters().merges, 20u);
+}
+
+TEST(ParticleSolver, BadInputIsRejected) {
+    EXPECT_THROW(make(riemann_case("buckley_leverett", 1.0, 0.0, "merge")), particula::InputError);
+    EXPECT_THROW(make(R"toml(
+[domain]
+xmin = 0
+xmax = 1
+[initial]
+u = "x"
+jumps = [2.0]
+[particles]
+count = 10
+)toml"),
+                 particula::InputError);
+    EXPECT_THROW(make(R"toml(
+[domain]
+xmin = 0
+xmax = 1
+[initial]
+u = "1/(x-0.5)"
+[particles]
+count = 10
+)toml"),
+                 particula::InputError);
+}
