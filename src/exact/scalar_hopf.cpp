@@ -61,7 +61,9 @@ Real ScalarHopf::integral(Real a, Real b) const {
 }
 
 Real ScalarHopf::foot(Real x, Real t) const {
-    const Real ya = x - t * m_cmax, yb = x - t * m_cmin;
+    // The data range is sampled, so widen the foot range a little beyond its speeds.
+    const Real margin = Real(0.05) * t * (m_cmax - m_cmin) + Real(1e-9) * (1 + std::abs(x));
+    const Real ya = x - t * m_cmax - margin, yb = x - t * m_cmin + margin;
     auto phi = [&](Real y) { return y + t * m_flux.df(initial(y)) - x; };
     if (yb - ya <= 0) return ya;
     std::vector<Real> roots;
