@@ -218,8 +218,8 @@ Snapshot CharacteristicSimulation::snapshot() const {
         exact.table.add_row({xi, m_exact.density(xi, m_time)});
     }
     s.curves.push_back(std::move(exact));
-    s.scheme = {{"Scheme", "characteristics"},
-                {"Integrator", std::string(integrators::name(m_settings.scheme))},
+    // The writer names the method itself ("Scheme"); these add what distinguishes a run.
+    s.scheme = {{"Integrator", std::string(integrators::name(m_settings.scheme))},
                 {"TimeStep", fmt::format("{}", m_settings.dt)}};
     return s;
 }
