@@ -1,4 +1,5 @@
-particula_add_module(NAME run DEPENDS particula::core particula::io OpenMP::OpenMP_CXX)
+particula_add_module(NAME run DEPENDS particula::core particula::io OpenMP::OpenMP_CXX
+                     particula::characteristics)
 target_compile_definitions(particula_run PRIVATE
   PARTICULA_VERSION="${PROJECT_VERSION}"
   PARTICULA_GIT_REVISION="${PARTICULA_GIT_REVISION}"

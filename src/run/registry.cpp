@@ -2,12 +2,17 @@
 
 #include <fmt/format.h>
 
+#include "particula/methods/characteristics/factory.hpp"
+
 // One include and one entry per method; nothing else in the program names a method.
 
 namespace particula::run {
 
 const std::vector<MethodEntry> &methods() {
     static const std::vector<MethodEntry> entries = {
+        {"characteristics",
+         "characteristic particles for the continuity equation rho_t + (v(x) rho)_x = 0 (1D)",
+         characteristics::make_characteristics},
     };
     return entries;
 }
