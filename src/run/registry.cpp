@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include "particula/methods/characteristics/factory.hpp"
+#include "particula/methods/conservation_law/factory.hpp"
+#include "particula/methods/finite_volume/factory.hpp"
 
 // One include and one entry per method; nothing else in the program names a method.
 
@@ -13,6 +15,11 @@ const std::vector<MethodEntry> &methods() {
         {"characteristics",
          "characteristic particles for the continuity equation rho_t + (v(x) rho)_x = 0 (1D)",
          characteristics::make_characteristics},
+        {"conservation_law",
+         "Farjoun-Seibold exactly conservative particles for u_t + f(u)_x = 0 (1D)",
+         conservation_law::make_conservation_law},
+        {"finite_volume", "Godunov/MUSCL/SSP-RK2 finite volumes for u_t + f(u)_x = 0 (1D)",
+         finite_volume::make_finite_volume},
     };
     return entries;
 }
