@@ -61,6 +61,10 @@ void CellList<D>::build(std::span<const Vec<D>> x, const Box<D> &box, Real cell_
         m_cell[i] = c;
         ++m_start[c + 1];
     }
+    for (int a = 0; a < 3; ++a) m_inside[std::size_t(a)] = a < D && box.periodic[std::size_t(a)];
+    for (std::size_t i = 0; i < np; ++i)
+        for (int a = 0; a < D; ++a)
+            if (!(x[i][a] >= box.lo[a] && x[i][a] < box.hi[a])) m_inside[std::size_t(a)] = false;
     for (std::size_t c = 0; c < ncells; ++c) m_start[c + 1] += m_start[c];
     // m_start[c] is advanced while filling and restored afterwards by a shift.
     for (std::size_t i = 0; i < np; ++i) m_order[m_start[m_cell[i]]++] = i;

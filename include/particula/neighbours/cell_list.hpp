@@ -106,6 +106,9 @@ private:
     std::vector<std::size_t> m_start; // cell c holds m_order[m_start[c] .. m_start[c+1])
     std::vector<std::size_t> m_order;
     std::vector<std::size_t> m_cell; // scratch: cell of each particle
+    // Per periodic axis: every particle lies inside [lo, hi) there, so that a cell's image shift
+    // is the same for all its particles (the fast path of the query).
+    std::array<bool, 3> m_inside{false, false, false};
 };
 
 template <int D>
@@ -113,62 +116,183 @@ template <class F>
 void CellList<D>::for_each_neighbour(const Vec<D> &xi, Real radius, F &&f) const {
     PARTICULA_ASSERT(!m_start.empty());
     const Real r2max = radius * radius;
-    // Per axis: first cell, number of cells, and whether indices wrap.
-    std::array<std::size_t, 3> first{0, 0, 0}, count{1, 1, 1};
-    std::array<bool, 3> wraps{false, false, false};
+    // Per axis: the query's cell c and its place in it (0..1), the reach in cells, and whether
+    // the whole axis is visited (a periodic axis shorter than the reach).  Unused axes (>= D)
+    // have one cell and a whole-axis visit.
+    std::array<std::size_t, 3> c{0, 0, 0}, reach{0, 0, 0};
+    std::array<Real, 3> frac{0, 0, 0};
+    std::array<bool, 3> whole{true, true, true};
+    // Fast path: along every periodic axis the particles and the query lie inside the box and
+    // the window of cells is at most n - 2 wide.  Then a pair whose cell index wrapped is at
+    // least half a box apart (Box::separation corrects it by one box length) and every other
+    // pair less than half a box apart (no correction), so the correction is one constant per
+    // range of cells, applied with the same arithmetic as Box::separation.
+    bool fast = true;
     for (int a = 0; a < D; ++a) {
         const auto ua = std::size_t(a);
         const std::size_t n = m_n[ua];
-        const std::size_t c = coord(xi[a], a);
-        // Cells within reach: ceil(radius/side) with a margin for the rounding of positions.
-        const Real reach_r = std::ceil(radius * m_inv_side[ua] * (1 + Real(1e-9)));
-        const std::size_t reach =
-            reach_r >= Real(n) ? n : std::max<std::size_t>(1, static_cast<std::size_t>(reach_r));
+        Real y = xi[a] - m_box.lo[a];
         if (m_box.periodic[ua]) {
-            if (2 * reach + 1 >= n) {
-                first[ua] = 0;
-                count[ua] = n;
-            } else {
-                first[ua] = (c + n - reach) % n;
-                count[ua] = 2 * reach + 1;
-                wraps[ua] = true;
-            }
-        } else {
-            const std::size_t lo = c >= reach ? c - reach : 0;
-            const std::size_t hi = std::min(n - 1, c + reach);
-            first[ua] = lo;
-            count[ua] = hi - lo + 1;
+            if (!(xi[a] >= m_box.lo[a] && xi[a] < m_box.hi[a])) fast = false;
+            y -= m_length[ua] * std::floor(y / m_length[ua]);
         }
+        c[ua] = coord(xi[a], a);
+        frac[ua] = std::clamp(y * m_inv_side[ua] - Real(c[ua]), Real(0), Real(1));
+        // ceil(radius/side) with a margin for the rounding of positions
+        const Real rr = std::ceil(radius * m_inv_side[ua] * (1 + Real(1e-9)));
+        reach[ua] = rr >= Real(n) ? n : std::max<std::size_t>(1, static_cast<std::size_t>(rr));
+        whole[ua] = m_box.periodic[ua] && 2 * reach[ua] + 1 >= n;
+        if (m_box.periodic[ua] && (!m_inside[ua] || 2 * reach[ua] + 3 > n)) fast = false;
     }
-    // Along axis 0 the cells are contiguous: at most two ranges of cells (two when wrapping).
-    std::size_t seg_lo[2], seg_hi[2], nseg = 1;
-    seg_lo[0] = first[0];
-    seg_hi[0] = first[0] + count[0];
-    if (seg_hi[0] > m_n[0]) {
-        seg_lo[1] = 0;
-        seg_hi[1] = seg_hi[0] - m_n[0];
-        seg_hi[0] = m_n[0];
-        nseg = 2;
-    }
+    // Lower bound of the distance from the query to the cells at offset o along an axis, taken
+    // a little short (1e-9 of a cell) so that rounding never prunes a neighbour.
+    auto gap = [&](std::size_t ua, std::ptrdiff_t o) -> Real {
+        if (o == 0 || whole[ua]) return 0;
+        const Real cells = o < 0 ? Real(-o - 1) + frac[ua] : Real(o - 1) + (1 - frac[ua]);
+        return std::max<Real>(0, (cells - Real(1e-9)) * m_side[ua]);
+    };
+    const Real budget = r2max * (1 + Real(4e-9));
+
     const std::size_t *order = m_order.data();
     const std::size_t *start = m_start.data();
     const Vec<D> *x = m_x.data();
-    std::size_t iz = first[2];
-    for (std::size_t kz = 0; kz < count[2]; ++kz, ++iz) {
-        if (wraps[2] && iz >= m_n[2]) iz -= m_n[2];
-        std::size_t iy = first[1];
-        for (std::size_t ky = 0; ky < count[1]; ++ky, ++iy) {
-            if (wraps[1] && iy >= m_n[1]) iy -= m_n[1];
-            const std::size_t row = (iz * m_n[1] + iy) * m_n[0];
-            for (std::size_t s = 0; s < nseg; ++s) {
-                const std::size_t pe = start[row + seg_hi[s]];
-                for (std::size_t p = start[row + seg_lo[s]]; p < pe; ++p) {
-                    const std::size_t j = order[p];
-                    const Vec<D> dx = m_box.separation(xi, x[j]);
+    // The box constants in locals: the callback writes through references the compiler cannot
+    // tell apart from the box, which would otherwise be reloaded for every pair.
+    const Vec<D> xq = xi;
+    std::array<Real, 3> len{0, 0, 0}, half{0, 0, 0};
+    std::array<bool, D> per{};
+    for (int a = 0; a < D; ++a) {
+        const auto ua = std::size_t(a);
+        per[ua] = m_box.periodic[ua];
+        len[ua] = m_box.hi[a] - m_box.lo[a];
+        half[ua] = Real(0.5) * len[ua];
+    }
+    // Box::separation, same operations in the same order (bitwise the same result).
+    auto separation = [&](const Vec<D> &b) {
+        Vec<D> d = xq - b;
+        for (int a = 0; a < D; ++a) {
+            const auto ua = std::size_t(a);
+            if (!per[ua]) continue;
+            const Real v = d[a];
+            d[a] = v > half[ua] ? v - len[ua] : (v < -half[ua] ? v + len[ua] : v);
+        }
+        return d;
+    };
+    // The accept test is a coin flip for the branch predictor (about one candidate in five is
+    // a neighbour), so candidates are first compacted without branches into a small buffer and
+    // the callback runs over the buffer.
+    constexpr std::size_t kBuffer = 64;
+    std::array<std::size_t, kBuffer> bj;
+    std::array<Vec<D>, kBuffer> bdx;
+    std::array<Real, kBuffer> br2;
+    // Particles of cells [lo, hi) of a row; `shift` is the image correction of the range (fast
+    // path) or ignored (general path).
+    auto scan = [&](std::size_t row, std::size_t lo, std::size_t hi, const Vec<D> &shift) {
+        const std::size_t pe = start[row + hi];
+        std::size_t p = start[row + lo];
+        while (p < pe) {
+            const std::size_t chunk = std::min(kBuffer, pe - p);
+            std::size_t m = 0;
+            if (fast) {
+                for (std::size_t k = 0; k < chunk; ++k) {
+                    const std::size_t j = order[p + k];
+                    const Vec<D> dx = (xq - x[j]) + shift;
                     const Real r2 = norm2(dx);
-                    if (r2 < r2max) detail::report<D>(f, j, dx, r2);
+                    bj[m] = j;
+                    bdx[m] = dx;
+                    br2[m] = r2;
+                    m += r2 < r2max ? 1 : 0;
+                }
+            } else {
+                for (std::size_t k = 0; k < chunk; ++k) {
+                    const std::size_t j = order[p + k];
+                    const Vec<D> dx = separation(x[j]);
+                    const Real r2 = norm2(dx);
+                    bj[m] = j;
+                    bdx[m] = dx;
+                    br2[m] = r2;
+                    m += r2 < r2max ? 1 : 0;
                 }
             }
+            for (std::size_t k = 0; k < m; ++k) detail::report<D>(f, bj[k], bdx[k], br2[k]);
+            p += chunk;
+        }
+    };
+    // Offsets to visit along axis ua: all cells, or -reach..reach (clipped on open axes).
+    auto range = [&](std::size_t ua, std::ptrdiff_t &lo, std::ptrdiff_t &hi) {
+        const auto n = static_cast<std::ptrdiff_t>(m_n[ua]);
+        const auto cc = static_cast<std::ptrdiff_t>(c[ua]);
+        if (whole[ua]) {
+            lo = -cc;
+            hi = n - 1 - cc;
+            return;
+        }
+        lo = -static_cast<std::ptrdiff_t>(reach[ua]);
+        hi = static_cast<std::ptrdiff_t>(reach[ua]);
+        if (!m_box.periodic[ua]) {
+            lo = std::max(lo, -cc);
+            hi = std::min(hi, n - 1 - cc);
+        }
+    };
+    // Cell index at offset o, and the image correction of its particles: a cell reached by
+    // wrapping below 0 holds particles near the top of the box (+L), above n - 1 near the bottom.
+    auto wrap = [&](std::size_t ua, std::ptrdiff_t o, Real &corr) {
+        const auto n = static_cast<std::ptrdiff_t>(m_n[ua]);
+        std::ptrdiff_t v = static_cast<std::ptrdiff_t>(c[ua]) + o;
+        corr = 0;
+        if (v < 0) {
+            v += n;
+            corr = len[ua];
+        } else if (v >= n) {
+            v -= n;
+            corr = -len[ua];
+        }
+        return static_cast<std::size_t>(v);
+    };
+    std::ptrdiff_t zlo, zhi, ylo, yhi, xlo, xhi;
+    range(2, zlo, zhi);
+    range(1, ylo, yhi);
+    range(0, xlo, xhi);
+    const auto nx = static_cast<std::ptrdiff_t>(m_n[0]);
+    const auto cx = static_cast<std::ptrdiff_t>(c[0]);
+    Vec<D> shift{};
+    for (std::ptrdiff_t oz = zlo; oz <= zhi; ++oz) {
+        const Real gz = gap(2, oz);
+        const Real bz = budget - gz * gz;
+        if (bz < 0) continue;
+        Real sz = 0;
+        const std::size_t iz = wrap(2, oz, sz);
+        if constexpr (D > 2) shift[2] = sz;
+        for (std::ptrdiff_t oy = ylo; oy <= yhi; ++oy) {
+            const Real gy = gap(1, oy);
+            const Real rem = bz - gy * gy;
+            if (rem < 0) continue;
+            Real sy = 0;
+            const std::size_t row = (iz * m_n[1] + wrap(1, oy, sy)) * m_n[0];
+            if constexpr (D > 1) shift[1] = sy;
+            std::ptrdiff_t lo = xlo, hi = xhi;
+            if (!whole[0]) {
+                // Along x only the cells within sqrt(rem) of the query.
+                const Real reach_x = std::sqrt(rem) * m_inv_side[0];
+                const Real left = std::ceil(reach_x - frac[0] + Real(1e-9));
+                const Real right = std::ceil(reach_x - (1 - frac[0]) + Real(1e-9));
+                lo = std::max(lo, -static_cast<std::ptrdiff_t>(std::max<Real>(0, left)));
+                hi = std::min(hi, static_cast<std::ptrdiff_t>(std::max<Real>(0, right)));
+            }
+            // Contiguous along x, split in two where a periodic row wraps.
+            std::ptrdiff_t a0 = cx + lo, a1 = cx + hi + 1;
+            if (a0 < 0) {
+                shift[0] = len[0];
+                scan(row, std::size_t(a0 + nx), std::size_t(nx), shift);
+                a0 = 0;
+            }
+            if (a1 > nx) {
+                shift[0] = -len[0];
+                scan(row, 0, std::size_t(a1 - nx), shift);
+                a1 = nx;
+            }
+            shift[0] = 0;
+            scan(row, std::size_t(a0), std::size_t(a1), shift);
         }
     }
 }

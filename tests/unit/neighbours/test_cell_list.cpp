@@ -119,6 +119,38 @@ TEST(CellList, MatchesBruteForce1D) { random_study<1>(11); }
 TEST(CellList, MatchesBruteForce2D) { random_study<2>(22); }
 TEST(CellList, MatchesBruteForce3D) { random_study<3>(33); }
 
+// Many cells per axis and every particle inside the box: the query applies one image correction
+// per range of cells instead of testing each pair; it must agree with the brute force exactly.
+template <int D>
+void many_cells(unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<Real> u01(0, 1);
+    for (int trial = 0; trial < 8; ++trial) {
+        Vec<D> lo, hi;
+        std::array<bool, D> per{};
+        for (int a = 0; a < D; ++a) {
+            lo[a] = -1 + u01(rng);
+            hi[a] = lo[a] + 1 + u01(rng);
+            per[std::size_t(a)] = trial % 4 != 3 || a == 0;
+        }
+        const Box<D> box(lo, hi, per);
+        std::vector<Vec<D>> x(D == 1 ? 300 : 1500);
+        for (auto &p : x) p = random_point<D>(rng, box, 0);
+        Real min_len = box.length(0);
+        for (int a = 1; a < D; ++a) min_len = std::min(min_len, box.length(a));
+        const Real cell = min_len / (5 + 6 * u01(rng));
+        CellList<D> cl;
+        cl.build(std::span<const Vec<D>>(x), box, cell);
+        for (std::size_t i = 0; i < x.size(); i += 3)
+            expect_same<D>(cl, std::span<const Vec<D>>(x), box, x[i], cell * (0.3 + 0.7 * u01(rng)),
+                           "many cells");
+    }
+}
+
+TEST(CellList, ManyCellsPeriodic1D) { many_cells<1>(101); }
+TEST(CellList, ManyCellsPeriodic2D) { many_cells<2>(202); }
+TEST(CellList, ManyCellsPeriodic3D) { many_cells<3>(303); }
+
 // Periodic boxes of one, two and three cells per axis, with radii up to the cell size (more than
 // half the box): every particle must be reported once, with its minimum image.
 TEST(CellList, TinyPeriodicBoxes) {
