@@ -1,5 +1,5 @@
 particula_add_module(NAME run DEPENDS particula::core particula::io OpenMP::OpenMP_CXX
-                     particula::characteristics
+                     particula::sph particula::characteristics
                      particula::conservation_law particula::finite_volume)
 target_compile_definitions(particula_run PRIVATE
   PARTICULA_VERSION="${PROJECT_VERSION}"

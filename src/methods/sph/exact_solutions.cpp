@@ -2,20 +2,39 @@
 
 #include <cmath>
 
+#include "particula/exact/euler_riemann.hpp"
+#include "particula/exact/sedov.hpp"
+
 namespace particula::sph {
 
-ExactSolution riemann_exact(const Primitive &, const Primitive &, Real, Real, Real lo, Real hi) {
+ExactSolution riemann_exact(const Primitive &left, const Primitive &right, Real x0, Real gamma,
+                            Real lo, Real hi) {
     ExactSolution ex;
     ex.lo = lo;
     ex.hi = hi;
+    const exact::EulerRiemann solver({left.rho, left.v, left.p}, {right.rho, right.v, right.p},
+                                     gamma, x0);
+    ex.at = [solver](Real x, Real t) {
+        const exact::EulerPoint s = solver.sample(x, t);
+        return ExactState{s.rho, s.u, s.p, s.e};
+    };
     return ex;
 }
 
-ExactSolution sedov_exact(int, Real, Real, Real, std::array<Real, 3> centre) {
+ExactSolution sedov_exact(int dim, Real energy, Real rho, Real gamma, Real p0,
+                          std::array<Real, 3> centre, Real r_max) {
     ExactSolution ex;
     ex.geometry = ExactSolution::Geometry::radial;
     ex.velocity = ExactSolution::Velocity::radial;
     ex.centre = centre;
+    ex.lo = 0;
+    ex.hi = r_max;
+    if (dim == 3 && gamma >= 7) return ex; // no standard-case solution
+    const exact::Sedov solver(dim, gamma, energy, rho, p0);
+    ex.at = [solver](Real r, Real t) {
+        const exact::SedovPoint s = solver.sample(r, t);
+        return ExactState{s.rho, s.u, s.p, s.e};
+    };
     return ex;
 }
 

@@ -12,7 +12,8 @@ ExactSolution riemann_exact(const Primitive &left, const Primitive &right, Real 
                             Real lo, Real hi);
 /// The Sedov-Taylor blast (Kamm & Timmes) in `dim` dimensions, radial about `centre`; empty
 /// where the exact module has no solution for the parameters.
-ExactSolution sedov_exact(int dim, Real energy, Real rho, Real gamma, std::array<Real, 3> centre);
+ExactSolution sedov_exact(int dim, Real energy, Real rho, Real gamma, Real p0,
+                          std::array<Real, 3> centre, Real r_max);
 /// Noh (1987): a cold gas falling at `speed` onto the centre; shock at r = (gamma-1)/2 speed t,
 /// post-shock density rho ((gamma+1)/(gamma-1))^dim at rest, pre-shock rho (1 + speed t/r)^(dim-1).
 ExactSolution noh_exact(int dim, Real rho, Real speed, Real gamma, std::array<Real, 3> centre,

@@ -28,8 +28,15 @@ Settings read_settings(io::Config &cfg, int dim, kernels::KernelKind &kernel) {
     } catch (const InputError &err) {
         cfg.fail("sph.kernel", err.what());
     }
+    // In 1D a B-spline with knot spacing h sums to one on a lattice of spacing h, so h = dx
+    // leaves no lattice bias in the density of a uniform state (with eta = 1.2 the bias of
+    // 0.2% does not shrink with resolution and flattens convergence).
+    const bool bspline =
+        kernel == kernels::KernelKind::cubic || kernel == kernels::KernelKind::quintic;
     const Real default_eta =
-        kernels::with_kernel<1>(kernel, [](auto k) { return decltype(k)::default_eta; });
+        dim == 1 && bspline
+            ? Real(1)
+            : kernels::with_kernel<1>(kernel, [](auto k) { return decltype(k)::default_eta; });
     s.eta = cfg.real("sph.eta", default_eta, Bounds::between(0.8, 3));
     s.h_tolerance = cfg.real("sph.h_tolerance", 1e-6, Bounds::between(1e-14, 1e-2));
     s.h_max_iterations = int(cfg.integer("sph.h_max_iterations", 100, Bounds::between(5, 10000)));
@@ -155,7 +162,7 @@ std::unique_ptr<Simulation> build(io::Config &cfg) {
         for (int a = 0; a < D; ++a) c[a] = mid[std::size_t(a)];
         kernels::with_kernel<D>(kernel,
                                 [&](auto k) { inject_energy<D, decltype(k)>(ic, c, energy); });
-        exact = sedov_exact(D, energy, rho, s.gamma, mid);
+        exact = sedov_exact(D, energy, rho, s.gamma, p0, mid, 0.5 * (hi[0] - lo[0]));
     } else if (kind == "noh") {
         const Real rho = cfg.real("initial.rho", 1.0, Bounds::positive());
         const Real speed = cfg.real("initial.speed", 1.0, Bounds::positive());

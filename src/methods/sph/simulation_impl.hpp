@@ -55,7 +55,7 @@ public:
         col("ViscosityParameters", "alpha", "artificial viscosity parameter", m_solver.alpha());
         if (m_exact.at) s.curves.push_back({"exact", exact_curve()});
         const auto &set = m_solver.settings();
-        s.scheme = {{"Scheme", to_string(set.scheme)},
+        s.scheme = {{"Formulation", to_string(set.scheme)},
                     {"Kernel", K::name},
                     {"Eta", fmt::format("{}", set.eta)},
                     {"Gamma", fmt::format("{}", set.gamma)},
