@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "particula/core/error.hpp"
@@ -249,4 +250,43 @@ TEST(EulerRiemann, BadInput) {
     EXPECT_THROW(EulerRiemann({0, 0, 1}, {1, 0, 1}, 1.4), InputError);
     EXPECT_THROW(EulerRiemann({0, 0, 0}, {0, 0, 0}, 1.4), InputError);
     EXPECT_THROW(EulerRiemann({1, std::nan(""), 1}, {1, 0, 1}, 1.4), InputError);
+}
+
+// Random states over twelve decades of density and pressure: Newton must converge (or a vacuum
+// be reported) with f(p*) = 0 to round-off, and the sampled solution must be finite everywhere.
+TEST(EulerRiemann, RandomStatesConverge) {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<Real> lg(-6, 6), uu(-20, 20), gg(1.05, 3.0);
+    int vacua = 0;
+    for (int k = 0; k < 2000; ++k) {
+        const EulerState l{std::pow(10.0, lg(rng)), uu(rng), std::pow(10.0, lg(rng))};
+        const EulerState r{std::pow(10.0, lg(rng)), uu(rng), std::pow(10.0, lg(rng))};
+        const Real g = gg(rng);
+        const EulerRiemann rs(l, r, g);
+        if (rs.vacuum()) {
+            ++vacua;
+            EXPECT_LE(rs.left_tail(), rs.right_tail());
+            continue;
+        }
+        ASSERT_TRUE(std::isfinite(rs.p_star()) && rs.p_star() > 0) << k;
+        const Real cl = std::sqrt(g * l.p / l.rho), cr = std::sqrt(g * r.p / r.rho);
+        // f is a sum of terms of size |u| and c: its zero is resolved to round-off of those
+        EXPECT_LT(std::abs(rs.pressure_function(rs.p_star())),
+                  1e-10 * (cl + cr + std::abs(l.u) + std::abs(r.u)))
+            << k;
+        EXPECT_LE(rs.left_head(), rs.left_tail());
+        EXPECT_LE(rs.left_tail(), rs.u_star() + 1e-12 * (1 + std::abs(rs.u_star())));
+        EXPECT_LE(rs.u_star(), rs.right_tail() + 1e-12 * (1 + std::abs(rs.u_star())));
+        EXPECT_LE(rs.right_tail(), rs.right_head());
+        for (Real xi : {rs.left_head() - 1, 0.5 * (rs.left_head() + rs.left_tail()), rs.u_star(),
+                        0.5 * (rs.right_head() + rs.right_tail()), rs.right_head() + 1}) {
+            const auto w = rs.sample_xi(xi);
+            ASSERT_TRUE(std::isfinite(w.rho) && std::isfinite(w.u) && std::isfinite(w.p) &&
+                        std::isfinite(w.e))
+                << k;
+            EXPECT_GT(w.rho, 0.0);
+            EXPECT_GT(w.p, 0.0);
+        }
+    }
+    EXPECT_GT(vacua, 0); // the sample covers the vacuum branch too
 }
