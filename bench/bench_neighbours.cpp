@@ -7,8 +7,9 @@
 //   BM_SweepUnsorted      the same with the particles in a random order (no reordering)
 //   BM_SweepThreads/T     the sorted sweep with OpenMP over particles on T threads
 //
-// Counters: interactions/s (pairs within the radius, per second of wall time, all threads) and
-// per_core (the same divided by the threads).  Run, e.g.:
+// Counters: interactions/s (pairs within the radius per second: CPU time for the single-threaded
+// benchmarks, wall time for BM_SweepThreads) and per_core (the same divided by the threads).
+// Run, e.g.:
 //   bench_neighbours --benchmark_out=neighbours.json --benchmark_out_format=json
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -130,9 +131,11 @@ void BM_SweepThreads(benchmark::State &state) { run_sweep(state, true, int(state
 
 } // namespace
 
-BENCHMARK(BM_Build)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Sweep)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_SweepUnsorted)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Single-threaded runs report rates per CPU second (robust on a shared machine); the threaded
+// ones per wall-clock second, the only clock that sees all threads.
+BENCHMARK(BM_Build)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Sweep)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SweepUnsorted)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SweepThreads)
     ->Args({64, 1})
     ->Args({64, 2})
