@@ -140,10 +140,9 @@ void ParticleSolver::set_state(std::size_t i, Real x, Real u) {
 
 void ParticleSolver::erase(std::size_t i) {
     const std::size_t p = m_prev[i], n = m_next[i];
-    if (p != none) {
-        m_next[p] = n;
-        touch(p);
-    }
+    // A pair event stays valid while both particles keep their state and stay neighbours
+    // (checked through m_next), so relinking touches nobody else.
+    if (p != none) m_next[p] = n;
     if (n != none) m_prev[n] = p;
     if (i == m_head) m_head = n;
     if (i == m_tail) m_tail = p;
@@ -162,7 +161,6 @@ std::size_t ParticleSolver::insert_after(std::size_t i, Real x, Real u) {
     m_next[i] = k;
     if (n != none) m_prev[n] = k;
     if (i == m_tail) m_tail = k;
-    touch(i);
     return k;
 }
 
@@ -331,7 +329,7 @@ Real ParticleSolver::solve_merge(Real xp, Real up, bool with_p, Real xm, Real xq
 void ParticleSolver::merge(std::size_t i) {
     if (m_count <= (periodic() ? 4u : 2u)) return;
     const flux::Flux &f = m_settings.flux;
-    for (int attempt = 0;; ++attempt) {
+    {
         const std::size_t j = m_next[i];
         const bool with_p = has_prev(i);
         const bool with_q = has_next(j);
@@ -347,19 +345,10 @@ void ParticleSolver::merge(std::size_t i) {
         if (with_p) a += (xi - xp) * f.average(up, ui);
         if (with_q) a += (xq - xj) * f.average(uj, uq);
         const Real v = solve_merge(xp, up, with_p, xm, xq, uq, with_q, a, ui, uj);
-        // Entropy condition (Lemma 26): the merged speed lies between the neighbours' speeds.
-        if (with_p && with_q && attempt < 20) {
-            const Real cv = f.df(v);
-            const Real tol = 1e-12 * (std::abs(m_c[p]) + std::abs(m_c[q]) + 1);
-            const bool ok = cv <= m_c[p] + tol && cv >= m_c[q] - tol;
-            const Real tiny = 1e-13 * period();
-            if (!ok && (xi - xp > tiny || xq - xj > tiny)) {
-                ++m_counters.entropy_fixes;
-                if (xq - xj > tiny) split(j);
-                if (xi - xp > tiny) split(p);
-                continue;
-            }
-        }
+        // Lemma 3: for x2 = x3 the area-conserving value lies between the colliding values, so
+        // the merge creates no new extremum (TVD) and the shock stays compressive.  Count the
+        // exceptions (three or more particles at one point); area wins over the bound.
+        if (v < std::min(ui, uj) || v > std::max(ui, uj)) ++m_counters.out_of_range;
         set_state(i, xm, v);
         m_shock[i] = 1;
         erase(j);

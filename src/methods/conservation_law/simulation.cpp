@@ -146,7 +146,7 @@ Snapshot ConservationLawSimulation::snapshot() const {
                         "1 for shock particles (merged, or overtaken by a tracked shock)",
                         p.shock});
     s.scheme = {
-        {"Scheme", "Farjoun-Seibold conservative particle method"},
+        {"Method", "Farjoun-Seibold conservative particle method"},
         {"Flux", f.name()},
         {"Shocks", m_solver.settings().shocks == ShockTreatment::merge ? "merge" : "track"}};
 

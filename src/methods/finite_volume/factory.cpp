@@ -31,7 +31,7 @@ public:
             s.ids.push_back(ParticleId(i + 1));
         }
         s.fields.push_back({"Values", "u", "cell average of u", m_solver.values()});
-        s.scheme = {{"Scheme", "finite volume: Godunov flux, MUSCL, SSP-RK2"},
+        s.scheme = {{"Method", "finite volume: Godunov flux, MUSCL, SSP-RK2"},
                     {"Flux", p.flux.name()}};
         if (p.has_exact()) {
             const Real t = m_solver.time();

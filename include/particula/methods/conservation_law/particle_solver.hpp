@@ -56,7 +56,7 @@ struct SolverCounters {
     std::size_t merges = 0;
     std::size_t insertions = 0;
     std::size_t removals = 0;
-    std::size_t entropy_fixes = 0;
+    std::size_t out_of_range = 0; ///< merged values outside [u2, u3] (Lemma 3)
 };
 
 class ParticleSolver {
