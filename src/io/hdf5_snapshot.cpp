@@ -152,7 +152,11 @@ void write_file(const std::filesystem::path &path, const std::string &file, cons
         Handle header = group(h5, "Header", file);
         attr_string(header, "Code", "SWIFT", file); // the layout yt's SWIFT frontend reads
         attr_string(header, "RunName", info.run_name, file);
-        attr_array(header, "BoxSize", s.box_size.data(), 3, file);
+        // Unused axes get a unit extent: readers (yt's particle index) need a non-empty box.
+        std::array<double, 3> box = s.box_size;
+        for (std::size_t a = 0; a < 3; ++a)
+            if (int(a) >= s.dimension && !(box[a] > 0)) box[a] = 1.0;
+        attr_array(header, "BoxSize", box.data(), 3, file);
         attr1(header, "Dimension", s.dimension, file);
         attr1(header, "Time", s.time, file);
         attr1(header, "Redshift", 0.0, file);
