@@ -1,6 +1,7 @@
 particula_add_module(NAME run DEPENDS particula::core particula::io OpenMP::OpenMP_CXX
                      particula::sph particula::characteristics
-                     particula::conservation_law particula::finite_volume)
+                     particula::conservation_law particula::finite_volume
+                     particula::shallow_water)
 target_compile_definitions(particula_run PRIVATE
   PARTICULA_VERSION="${PROJECT_VERSION}"
   PARTICULA_GIT_REVISION="${PARTICULA_GIT_REVISION}"

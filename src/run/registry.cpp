@@ -5,6 +5,7 @@
 #include "particula/methods/characteristics/factory.hpp"
 #include "particula/methods/conservation_law/factory.hpp"
 #include "particula/methods/finite_volume/factory.hpp"
+#include "particula/methods/shallow_water/factory.hpp"
 #include "particula/methods/sph/factory.hpp"
 
 // One include and one entry per method; nothing else in the program names a method.
@@ -21,6 +22,8 @@ const std::vector<MethodEntry> &methods() {
          conservation_law::make_conservation_law},
         {"finite_volume", "Godunov/MUSCL/SSP-RK2 finite volumes for u_t + f(u)_x = 0 (1D)",
          finite_volume::make_finite_volume},
+        {"shallow_water", "Lagrangian particles with MLS derivatives for shallow water (1D)",
+         shallow_water::make_shallow_water},
         {"sph", "smoothed particle hydrodynamics for the compressible Euler equations (1D/2D/3D)",
          sph::make_sph},
     };

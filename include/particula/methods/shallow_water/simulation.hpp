@@ -1,0 +1,43 @@
+#pragma once
+// The shallow-water run as the driver sees it: the solver, its exact solution (if any) for
+// errors and plots, and the snapshot layout (HDF5 Heights and Velocities, CSV x, vx, depth, m).
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "particula/core/simulation.hpp"
+#include "particula/exact/shallow_water.hpp"
+#include "particula/methods/shallow_water/solver.hpp"
+
+namespace particula::shallow_water {
+
+using ExactSolution = std::function<exact::ShallowWaterState(Real x, Real t)>;
+
+class ShallowWaterSimulation : public Simulation {
+public:
+    ShallowWaterSimulation(Solver solver, ExactSolution exact,
+                           std::vector<std::pair<std::string, std::string>> scheme_info = {});
+
+    int dimension() const override { return 1; }
+    Real time() const override { return m_solver.time(); }
+    std::size_t particle_count() const override { return m_solver.size(); }
+    Real step(Real t_stop) override { return m_solver.step(t_stop); }
+    Snapshot snapshot() const override;
+    /// mass, momentum, energy (see Totals).
+    std::vector<Total> totals() const override;
+    /// "depth" and "u" against the exact solution at the particles:
+    /// L1 = sum_j |e_j| D_j, L2 = (sum_j e_j^2 D_j)^1/2, Linf = max_j |e_j|, with D_j the
+    /// particle's Voronoi length (Solver::voronoi_lengths).  Empty without an exact solution.
+    std::vector<FieldError> errors() const override;
+
+    const Solver &solver() const { return m_solver; }
+    bool has_exact() const { return bool(m_exact); }
+
+private:
+    Solver m_solver;
+    ExactSolution m_exact;
+    std::vector<std::pair<std::string, std::string>> m_scheme;
+};
+
+} // namespace particula::shallow_water

@@ -1,0 +1,73 @@
+#include "particula/methods/shallow_water/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace particula::shallow_water {
+
+ShallowWaterSimulation::ShallowWaterSimulation(
+    Solver solver, ExactSolution exact, std::vector<std::pair<std::string, std::string>> scheme)
+    : m_solver(std::move(solver)), m_exact(std::move(exact)), m_scheme(std::move(scheme)) {}
+
+Snapshot ShallowWaterSimulation::snapshot() const {
+    const Solver &s = m_solver;
+    const Options &o = s.options();
+    Snapshot snap;
+    snap.time = s.time();
+    snap.dimension = 1;
+    snap.box_lo = {o.lo, 0, 0};
+    snap.box_size = {o.hi - o.lo, 0, 0};
+    snap.periodic = {o.boundary == Boundary::periodic, false, false};
+    const std::size_t n = s.size();
+    snap.coordinates.resize(n);
+    snap.velocities.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        snap.coordinates[i] = {s.x()[i], 0, 0};
+        snap.velocities[i] = {s.u()[i], 0, 0};
+    }
+    snap.ids = s.ids();
+    snap.fields.push_back({"Heights", "depth", "Water depth h of the particles", s.h()});
+    snap.fields.push_back({"Masses", "m", "Masses (h times length) of the particles", s.m()});
+    std::vector<Real> bed(n);
+    for (std::size_t i = 0; i < n; ++i) bed[i] = s.bed(s.x()[i]);
+    snap.fields.push_back({"Bathymetry", "b", "Bed elevation b at the particles", bed});
+    if (m_exact) {
+        Curve c{"exact", Table({"x", "depth", "vx"})};
+        const int samples = 2001;
+        for (int k = 0; k < samples; ++k) {
+            const Real x = o.lo + (o.hi - o.lo) * Real(k) / (samples - 1);
+            const auto e = m_exact(x, s.time());
+            c.table.add_row({x, e.depth, e.velocity});
+        }
+        snap.curves.push_back(std::move(c));
+    }
+    snap.scheme = m_scheme;
+    return snap;
+}
+
+std::vector<Total> ShallowWaterSimulation::totals() const {
+    const Totals t = m_solver.totals();
+    return {{"mass", t.mass}, {"momentum", t.momentum}, {"energy", t.energy}};
+}
+
+std::vector<FieldError> ShallowWaterSimulation::errors() const {
+    if (!m_exact) return {};
+    const Solver &s = m_solver;
+    const auto d = s.voronoi_lengths();
+    FieldError eh{"depth"}, eu{"u"};
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const auto e = m_exact(s.x()[i], s.time());
+        const Real a = std::abs(s.h()[i] - e.depth), b = std::abs(s.u()[i] - e.velocity);
+        eh.l1 += a * d[i];
+        eh.l2 += a * a * d[i];
+        eh.linf = std::max(eh.linf, a);
+        eu.l1 += b * d[i];
+        eu.l2 += b * b * d[i];
+        eu.linf = std::max(eu.linf, b);
+    }
+    eh.l2 = std::sqrt(eh.l2);
+    eu.l2 = std::sqrt(eu.l2);
+    return {eh, eu};
+}
+
+} // namespace particula::shallow_water
