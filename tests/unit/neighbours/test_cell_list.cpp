@@ -262,3 +262,21 @@ TEST(CellList, BadInput) {
     EXPECT_LE(cl.cell_count(), 64u);
     expect_same<2>(cl, std::span<const Vec<2>>(x), box, x[0], 1e-10, "tiny cell");
 }
+
+TEST(CellList, EmptyAndSingle) {
+    const Box<3> box({0, 0, 0}, {1, 1, 1}, {true, false, true});
+    std::vector<Vec<3>> x;
+    CellList<3> cl;
+    cl.build(std::span<const Vec<3>>(x), box, 0.1);
+    int hits = 0;
+    cl.for_each_neighbour(Vec<3>{{0.5, 0.5, 0.5}}, 0.1,
+                          [&](std::size_t, const Vec<3> &) { ++hits; });
+    EXPECT_EQ(hits, 0);
+    EXPECT_TRUE(cl.sorted_order().empty());
+    x.push_back(Vec<3>{{0.99, 0.5, 0.01}});
+    cl.build(std::span<const Vec<3>>(x), box, 0.1);
+    expect_same<3>(cl, std::span<const Vec<3>>(x), box, Vec<3>{{0.02, 0.5, 0.98}}, 0.1, "single");
+    cl.for_each_neighbour(Vec<3>{{0.02, 0.5, 0.98}}, 0.1,
+                          [&](std::size_t, const Vec<3> &) { ++hits; });
+    EXPECT_EQ(hits, 1); // through the wrap on x and z
+}
