@@ -95,34 +95,42 @@ void Solver::build_extended(const std::vector<Real> &y) {
         if (xw[m_order[0]] - lo <= span_l) gl = g;
         if (hi - xw[m_order[n - 1]] <= span_r) gr = g;
     }
-    const std::size_t ne = gl + n + gr;
+    // A free end (an open boundary, a wall the fluid does not touch, a wet/dry front) gets one
+    // dry ghost at the outer edge of the end particle, x_end +- (m/h)/2, with h = 0: the surface
+    // fit then sees the drop to the bed (zero pressure at the front).  It enters the surface
+    // fit only; u is fitted one-sided over the particles.
+    const std::size_t dl = (!periodic && gl == 0) ? 1 : 0, dr = (!periodic && gr == 0) ? 1 : 0;
+    const std::size_t ne = dl + gl + n + gr + dr;
     m_ex.resize(ne);
     m_eh.resize(ne);
     m_eu.resize(ne);
     m_eeta.resize(ne);
     m_esrc.resize(ne);
+    m_edry.assign(ne, 0);
     m_epos.resize(n);
     std::vector<Real> sign(ne, 1);
+    const std::size_t base = dl + gl;
     for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t i = m_order[k], p = gl + k;
+        const std::size_t i = m_order[k], p = base + k;
         m_ex[p] = xw[i];
         m_esrc[p] = i;
         m_epos[i] = p;
     }
     for (std::size_t k = 0; k < gl; ++k) {
+        const std::size_t p = dl + k;
         if (periodic) {
             const std::size_t i = m_order[n - gl + k];
-            m_ex[k] = xw[i] - L;
-            m_esrc[k] = i;
+            m_ex[p] = xw[i] - L;
+            m_esrc[p] = i;
         } else {
             const std::size_t i = m_order[gl - 1 - k];
-            m_ex[k] = 2 * lo - xw[i];
-            m_esrc[k] = i;
-            sign[k] = -1;
+            m_ex[p] = 2 * lo - xw[i];
+            m_esrc[p] = i;
+            sign[p] = -1;
         }
     }
     for (std::size_t k = 0; k < gr; ++k) {
-        const std::size_t p = gl + n + k;
+        const std::size_t p = base + n + k;
         if (periodic) {
             const std::size_t i = m_order[k];
             m_ex[p] = xw[i] + L;
@@ -134,8 +142,31 @@ void Solver::build_extended(const std::vector<Real> &y) {
             sign[p] = -1;
         }
     }
+    auto half_length = [&](std::size_t end, std::size_t inner) {
+        const Real h = y[n + end];
+        const Real gap = std::abs(xw[inner] - xw[end]);
+        return h > 0 ? std::min(0.5 * m_m[end] / h, 4 * gap) : 0.5 * gap;
+    };
+    if (dl) {
+        const std::size_t i = m_order[0];
+        m_ex[0] = xw[i] - half_length(i, m_order[1]);
+        m_esrc[0] = i;
+        m_edry[0] = 1;
+    }
+    if (dr) {
+        const std::size_t i = m_order[n - 1];
+        m_ex[ne - 1] = xw[i] + half_length(i, m_order[n - 2]);
+        m_esrc[ne - 1] = i;
+        m_edry[ne - 1] = 1;
+    }
     for (std::size_t p = 0; p < ne; ++p) {
         const std::size_t i = m_esrc[p];
+        if (m_edry[p]) {
+            m_eh[p] = 0;
+            m_eu[p] = y[2 * n + i];
+            m_eeta[p] = bed(m_ex[p]);
+            continue;
+        }
         m_eh[p] = y[n + i];
         m_eu[p] = sign[p] * y[2 * n + i];
         // Ghosts carry the surface of their source: a mirror or an image of the same fluid.
@@ -148,42 +179,34 @@ void Solver::rhs(const std::vector<Real> &y, std::vector<Real> &dydt) {
     const Real g = m_opt.gravity;
     build_extended(y);
     dydt.resize(3 * n);
-    m_wstart.resize(n + 1);
-    m_wfirst.resize(n);
-    m_wts.clear();
     m_last_ux.resize(n);
+    const std::size_t ne = m_ex.size();
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t p = m_epos[i];
         const mls::Window w = m_opt.neighbours == NeighbourMode::nearest
                                   ? mls::nearest_window(m_ex, p, m_opt.stencil_count)
                                   : mls::radius_window(m_ex, p, m_opt.radius, m_opt.stencil_count);
-        m_off.resize(w.size());
-        Real dmax = 0;
-        for (std::size_t k = 0; k < w.size(); ++k) {
-            m_off[k][0] = m_ex[w.first + k] - m_ex[p];
-            dmax = std::max(dmax, std::abs(m_off[k][0]));
-        }
-        try {
-            m_fitter.fit(m_off, m_opt.radius_factor * dmax, m_stencil);
-        } catch (const mls::DegenerateNeighbourhood &e) {
-            throw RunError(fmt::format("shallow water: particle {} at x = {} (t = {}): {}",
-                                       m_id.size() == n ? m_id[i] : i + 1, y[i], m_t, e.what()));
-        }
+        fit_window(w, p, i, y);
         const auto wg = m_stencil.gradient(0);
-        m_wstart[i] = m_wts.size();
-        m_wfirst[i] = w.first;
-        m_wts.insert(m_wts.end(), wg.begin(), wg.end());
         Real ux = 0, etax = 0;
         for (std::size_t k = 0; k < w.size(); ++k) {
             ux += wg[k] * m_eu[w.first + k];
             etax += wg[k] * m_eeta[w.first + k];
+        }
+        const bool dry_first = m_edry[w.first] != 0, dry_last = m_edry[w.last - 1] != 0;
+        if (dry_first || dry_last) {
+            // The velocity of the fluid ends at the front: fit it over the particles only.
+            const mls::Window wu{w.first + (dry_first ? 1 : 0), w.last - (dry_last ? 1 : 0)};
+            fit_window(wu, p, i, y);
+            const auto wu_g = m_stencil.gradient(0);
+            ux = 0;
+            for (std::size_t k = 0; k < wu.size(); ++k) ux += wu_g[k] * m_eu[wu.first + k];
         }
         m_last_ux[i] = ux;
         dydt[i] = y[2 * n + i];
         dydt[n + i] = -y[n + i] * ux;
         dydt[2 * n + i] = -g * etax;
     }
-    m_wstart[n] = m_wts.size();
     if (!m_opt.viscosity) return;
 
     // Von Neumann-Richtmyer viscous pressure between neighbouring particles that approach
@@ -191,10 +214,10 @@ void Solver::rhs(const std::vector<Real> &y, std::vector<Real> &dydt) {
     // u_left' -= Q / m_left, u_right' += Q / m_right.  Pairwise, so momentum is exact, and the
     // work Q du <= 0 only removes energy.  It acts on differences of neighbours, which an MLS
     // derivative does not see (a centred fit is blind to the odd-even mode).
-    const std::size_t ne = m_ex.size();
     for (std::size_t p = 0; p + 1 < ne; ++p) {
         const Real du = m_eu[p + 1] - m_eu[p];
         if (!(du < 0)) continue;
+        if (m_edry[p] || m_edry[p + 1]) continue;
         const std::size_t a = m_esrc[p], b = m_esrc[p + 1];
         const bool a_real = m_epos[a] == p, b_real = m_epos[b] == p + 1;
         if (!a_real && !b_real) continue;
@@ -204,6 +227,23 @@ void Solver::rhs(const std::vector<Real> &y, std::vector<Real> &dydt) {
             hbar * (m_opt.viscosity_quadratic * du * du - m_opt.viscosity_linear * cbar * du);
         if (a_real) dydt[2 * n + a] -= Q / m_m[a];
         if (b_real) dydt[2 * n + b] += Q / m_m[b];
+    }
+}
+
+void Solver::fit_window(const mls::Window &w, std::size_t p, std::size_t i,
+                        const std::vector<Real> &y) {
+    m_off.resize(w.size());
+    Real dmax = 0;
+    for (std::size_t k = 0; k < w.size(); ++k) {
+        m_off[k][0] = m_ex[w.first + k] - m_ex[p];
+        dmax = std::max(dmax, std::abs(m_off[k][0]));
+    }
+    try {
+        m_fitter.fit(m_off, m_opt.radius_factor * dmax, m_stencil);
+    } catch (const mls::DegenerateNeighbourhood &e) {
+        throw RunError(fmt::format("shallow water: particle {} at x = {} (t = {}): {}",
+                                   m_id.size() * 3 == y.size() ? m_id[i] : i + 1, y[i], m_t,
+                                   e.what()));
     }
 }
 

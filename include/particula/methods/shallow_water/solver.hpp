@@ -21,6 +21,7 @@
 #include "particula/core/types.hpp"
 #include "particula/integrators/runge_kutta.hpp"
 #include "particula/mls/fit.hpp"
+#include "particula/mls/neighbours.hpp"
 
 namespace particula::shallow_water {
 
@@ -106,6 +107,7 @@ public:
 
 private:
     void build_extended(const std::vector<Real> &y); // particles plus ghosts, sorted
+    void fit_window(const mls::Window &w, std::size_t p, std::size_t i, const std::vector<Real> &y);
     void sort_particles();
     void apply_boundaries();
     void merge_close();
@@ -130,11 +132,9 @@ private:
     // Work arrays of one right-hand side evaluation, kept to avoid allocation.
     std::vector<std::size_t> m_order;
     std::vector<Real> m_ex, m_eh, m_eu, m_eeta, m_eq;
-    std::vector<std::size_t> m_esrc;   ///< particle each extended entry copies
-    std::vector<std::size_t> m_epos;   ///< extended index of each particle
-    std::vector<std::size_t> m_wstart; ///< per particle: first stencil weight, first ext index
-    std::vector<std::size_t> m_wfirst;
-    std::vector<Real> m_wts;
+    std::vector<std::size_t> m_esrc; ///< particle each extended entry copies
+    std::vector<std::size_t> m_epos; ///< extended index of each particle
+    std::vector<char> m_edry;        ///< the dry ghost at a free end (h = 0)
     std::vector<Vec<1>> m_off;
 };
 

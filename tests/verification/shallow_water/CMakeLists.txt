@@ -1,0 +1,1 @@
+particula_add_tests(LABEL verification DEPENDS particula::shallow_water)
