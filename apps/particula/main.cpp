@@ -27,7 +27,7 @@ void add_case_options(CLI::App *cmd, particula::cli::CaseOptions &opt, bool outp
         ->take_all();
     if (output) cmd->add_option("--output,-o", opt.output, "output directory (default runs/CASE)");
     cmd->add_option("--threads,-j", opt.threads, "OpenMP threads (default: all cores)")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Range(1, 4096));
 }
 
 } // namespace
@@ -70,7 +70,7 @@ int main(int argc, char **argv) {
     } catch (const CLI::CallForVersion &e) {
         return app.exit(e);
     } catch (const CLI::ParseError &e) {
-        fmt::print(stderr, "particula: error: {}\nRun 'particula --help' for usage.\n", e.what());
+        fmt::print(stderr, "particula: error: {} (see 'particula --help')\n", e.what());
         return 2;
     }
 
