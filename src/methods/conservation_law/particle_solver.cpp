@@ -218,14 +218,24 @@ Real ParticleSolver::advance(Real t_stop) {
         }
         if (e.time > t_stop || (processed && e.time > m_t)) break;
         m_queue.pop();
-        m_t = std::max(m_t, e.time);
+        move_to(std::max(m_t, e.time));
         process(e);
         processed = true;
         ++m_counters.events;
     }
-    if (!processed) m_t = std::max(m_t, t_stop);
+    if (!processed) move_to(std::max(m_t, t_stop));
     prune_ends();
     return m_t - t0;
+}
+
+void ParticleSolver::move_to(Real t) {
+    if (!periodic() && t > m_t) {
+        // Eq. (8): the area between two characteristic particles changes at the rate
+        // [u f'(u) - f(u)] of their values; the end particles keep theirs between events.
+        auto big_f = [this](std::size_t i) { return m_u[i] * m_c[i] - m_settings.flux.f(m_u[i]); };
+        m_end_flux += (big_f(m_tail) - big_f(m_head)) * (t - m_t);
+    }
+    m_t = t;
 }
 
 void ParticleSolver::process(const Event &e) {

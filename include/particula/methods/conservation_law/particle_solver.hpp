@@ -87,9 +87,12 @@ public:
 
     /// Sum of (x_{i+1} - x_i) a(u_i, u_{i+1}) over the chain (one period when periodic).
     Real chain_area() const;
-    /// chain_area plus the area removed at outflow boundaries minus the area brought in at inflow
-    /// boundaries: constant up to round-off.
-    Real conserved_area() const { return chain_area() + m_removed_area - m_added_area; }
+    /// chain_area plus the area removed at outflow boundaries, minus the area brought in at
+    /// inflow boundaries and minus the exact change int [u f' - f] dt of the area between the end
+    /// particles (eq. 8 of the paper): constant up to round-off.
+    Real conserved_area() const {
+        return chain_area() + m_removed_area - m_added_area - m_end_flux;
+    }
     Real total_variation() const;
 
     const SolverCounters &counters() const { return m_counters; }
@@ -131,6 +134,7 @@ private:
     void schedule_pair(std::size_t i);
     void schedule_inflow();
     bool valid(const Event &e) const;
+    void move_to(Real t);
     void process(const Event &e);
     void merge(std::size_t i);
     void split(std::size_t i); ///< insert a particle in the middle of the gap after i
@@ -155,7 +159,7 @@ private:
     std::vector<std::size_t> m_free;
     std::size_t m_head = none, m_tail = none, m_count = 0;
     ParticleId m_next_id = 1;
-    Real m_removed_area = 0, m_added_area = 0;
+    Real m_removed_area = 0, m_added_area = 0, m_end_flux = 0;
     bool m_convex = true;
     std::priority_queue<Event, std::vector<Event>, Later> m_queue;
     SolverCounters m_counters;

@@ -1,0 +1,51 @@
+// The convergence study of the issue: quartic flux at t = 10, particles.count = 200 ... 6400 (what
+// `particula convergence quartic --levels 6` runs), both shock treatments.  The merge variant is
+// not monotone from level to level (as S7 reports for its Julia code), so the band is on the
+// least-squares order over all levels and on the last doubling.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "particula/io/config.hpp"
+#include "particula/methods/conservation_law/factory.hpp"
+
+using particula::Real;
+
+namespace {
+
+Real l1_at(int count, const std::string &shocks) {
+    auto cfg = particula::io::Config::from_file(
+        std::string(PARTICULA_SOURCE_DIR) + "/cases/quartic.toml",
+        {"particles.count=" + std::to_string(count), "conservation_law.shocks=\"" + shocks + "\""});
+    auto sim = particula::conservation_law::make_conservation_law(cfg);
+    while (sim->time() < 10) sim->step(10);
+    return sim->errors().at(0).l1;
+}
+
+} // namespace
+
+TEST(QuarticStudy, SixLevelsBothTreatments) {
+    for (const std::string shocks : {"merge", "track"}) {
+        std::vector<Real> lx, ly;
+        for (int k = 0; k < 6; ++k) {
+            const int n = 200 << k;
+            const Real e = l1_at(n, shocks);
+            ASSERT_TRUE(std::isfinite(e));
+            lx.push_back(std::log2(Real(n)));
+            ly.push_back(std::log2(e));
+        }
+        Real sx = 0, sy = 0, sxx = 0, sxy = 0;
+        for (std::size_t k = 0; k < lx.size(); ++k) {
+            sx += lx[k];
+            sy += ly[k];
+            sxx += lx[k] * lx[k];
+            sxy += lx[k] * ly[k];
+        }
+        const Real n = Real(lx.size());
+        const Real order = -(n * sxy - sx * sy) / (n * sxx - sx * sx);
+        EXPECT_GE(order, 1.8) << shocks;
+        EXPECT_GE(ly[4] - ly[5], 1.8) << shocks;
+    }
+}
