@@ -106,8 +106,16 @@ Real FvSolver::rhs(const std::vector<Real> &u, std::vector<Real> &dudt) {
 
 Real FvSolver::step(Real t_stop) {
     const flux::Flux &f = m_problem.flux;
-    Real smax = 0;
-    for (Real v : m_u) smax = std::max(smax, std::abs(f.df(v)));
+    Real smax = 0, umin = m_u.front(), umax = m_u.front();
+    for (Real v : m_u) {
+        smax = std::max(smax, std::abs(f.df(v)));
+        umin = std::min(umin, v);
+        umax = std::max(umax, v);
+    }
+    // Riemann fans between cells reach speeds no cell carries (Buckley-Leverett: f' = 0 at both
+    // 0 and 1), so take the maximum over the whole data range too.
+    for (int k = 1; k < 64; ++k)
+        smax = std::max(smax, std::abs(f.df(umin + (umax - umin) * k / 64)));
     if (!std::isfinite(smax))
         throw RunError(fmt::format("finite volume: non-finite state at t = {}", m_t));
     Real dt = smax > 0 ? m_cfl * m_dx / smax : t_stop - m_t;
