@@ -1,6 +1,6 @@
 // Whole-run benchmark of the scalar conservation-law methods on burgers_sine (to t = 2) and
 // quartic (to t = 10): the particle method with both shock treatments against the
-// finite-volume reference, N = 1e3 ... 1e6.  Each run is one iteration; the counters give the
+// finite-volume reference, N = 125 ... 1e6 (finite volumes to 16000 cells).  Each run is one iteration; the counters give the
 // L1 error at the final time (computed outside the timed region; not computed above
 // PARTICULA_BENCH_ERROR_MAX particles, where the exact-solution quadrature costs more than the
 // run), the particle count and the steps.  bench/plot_conservation_law.py turns
@@ -64,8 +64,8 @@ void run(benchmark::State &state) {
 int main(int argc, char **argv) {
     for (long ci = 0; ci < 2; ++ci)
         for (long m = 0; m < 3; ++m)
-            // The finite-volume cost grows like N^2 (CFL): stop it at 2^14 cells.
-            for (long n = 1000; n <= (m == 2 ? 16384 : 1024000); n *= 2) {
+            // The finite-volume cost grows like N^2 (CFL): stop it at 16000 cells.
+            for (long n = 125; n <= (m == 2 ? 16000 : 1024000); n *= 2) {
                 if (m < 2 && n > error_max && n < 1024000) continue;
                 benchmark::RegisterBenchmark(
                     (std::string(cases[ci].name) + "/" + methods[m] + "/" + std::to_string(n))
