@@ -1,0 +1,138 @@
+// The shallow-water factory: every case file builds, bad input names its key, the snapshot has
+// the agreed layout, and the options reach the solver (RK2 order, radius neighbours, outflow).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "particula/io/config.hpp"
+#include "particula/methods/shallow_water/factory.hpp"
+#include "particula/methods/shallow_water/simulation.hpp"
+
+using namespace particula;
+using namespace particula::shallow_water;
+
+namespace {
+
+std::unique_ptr<Simulation> from_case(const std::string &name,
+                                      const std::vector<std::string> &overrides = {}) {
+    auto cfg = io::Config::from_file(std::string(PARTICULA_SOURCE_DIR) + "/cases/" + name + ".toml",
+                                     overrides);
+    (void)cfg.real("time.end");
+    return make_shallow_water(cfg);
+}
+
+std::unique_ptr<Simulation> from_text(const std::string &text) {
+    auto cfg = io::Config::from_string(text);
+    return make_shallow_water(cfg);
+}
+
+Real run_error(std::unique_ptr<Simulation> sim, Real t, const std::string &f) {
+    while (sim->time() < t) sim->step(t);
+    for (const auto &e : sim->errors())
+        if (e.field == f) return e.l1;
+    return NAN;
+}
+
+const std::string base = R"(
+[domain]
+lo = 0.0
+hi = 1.0
+boundary = "periodic"
+[particles]
+count = 50
+)";
+
+} // namespace
+
+TEST(ShallowWaterFactory, EveryCaseBuildsWithTheSnapshotLayout) {
+    for (const char *name :
+         {"lake_at_rest", "simple_wave", "dam_break_wet", "dam_break_dry", "thacker_bowl"}) {
+        const auto sim = from_case(name);
+        ASSERT_GT(sim->particle_count(), 7u) << name;
+        const Snapshot s = sim->snapshot();
+        EXPECT_EQ(s.dimension, 1);
+        EXPECT_EQ(s.velocities.size(), s.size());
+        bool heights = false;
+        for (const auto &f : s.fields)
+            if (f.hdf5_name == "Heights" && f.csv_name == "depth") heights = true;
+        EXPECT_TRUE(heights) << name;
+        ASSERT_EQ(s.curves.size(), 1u) << name;
+        EXPECT_EQ(s.curves[0].name, "exact");
+        EXPECT_EQ(s.curves[0].table.names, (std::vector<std::string>{"x", "depth", "vx"}));
+        const auto t = sim->totals();
+        ASSERT_EQ(t.size(), 3u);
+        EXPECT_EQ(t[0].first, "mass");
+        EXPECT_GT(t[0].second, 0);
+        // At t = 0 the particles carry the exact initial data (smoothed dam breaks aside).
+        for (const auto &e : sim->errors())
+            if (std::string(name) != "dam_break_wet") {
+                EXPECT_LT(e.linf, 1e-12) << name << e.field;
+            }
+    }
+}
+
+TEST(ShallowWaterFactory, BadInputNamesTheKey) {
+    auto expect_key = [](const std::string &text, const std::string &key) {
+        try {
+            from_text(text);
+            ADD_FAILURE() << "no error for " << key;
+        } catch (const InputError &e) {
+            EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+        }
+    };
+    expect_key(base + "[initial]\nkind = \"expression\"\n", "initial.depth");
+    expect_key(base + "[initial]\nkind = \"tsunami\"\n", "initial.kind");
+    expect_key(base + "[initial]\ndepth = \"1\"\n[mls]\norder = 4\n", "mls.order");
+    expect_key(base + "[initial]\ndepth = \"1\"\n[mls]\nweight = \"cubic\"\n", "mls.weight");
+    expect_key(base + "[initial]\ndepth = \"1 - 2*x\"\n", "initial.depth");
+    expect_key("[domain]\nlo = -0.5\nhi = 0.5\n[initial]\nkind = \"thacker\"\n", "domain.lo");
+    expect_key(base + "[initial]\nkind = \"dam_break\"\nleft = { depth = 0.0 }\nright = { depth "
+                      "= 0.0 }\n",
+               "initial.left.depth");
+}
+
+TEST(ShallowWaterFactory, Rk2IsSecondOrderInTime) {
+    // Thacker: the particle method is exact in space, so the error is the integrator's.  At
+    // omega t ~ pi the velocity crosses zero, where a phase error shows at first order (at a
+    // maximum of u it would appear squared).
+    const Real t = 1.0;
+    const Real e1 =
+        run_error(from_case("thacker_bowl", {"time.integrator=\"rk2\"", "time.dt=0.01"}), t, "u");
+    const Real e2 =
+        run_error(from_case("thacker_bowl", {"time.integrator=\"rk2\"", "time.dt=0.005"}), t, "u");
+    ASSERT_TRUE(std::isfinite(e1) && std::isfinite(e2) && e2 > 0);
+    EXPECT_NEAR(std::log2(e1 / e2), 2.0, 0.2);
+}
+
+TEST(ShallowWaterFactory, RadiusNeighboursAndOtherWeightsConverge) {
+    for (const std::string &extra :
+         {std::string("mls.neighbours=\"radius\""), std::string("mls.weight=\"inverse_power\""),
+          std::string("mls.weight=\"gaussian\""), std::string("mls.weight=\"exponential\"")}) {
+        const Real e1 =
+            run_error(from_case("simple_wave", {"particles.count=100", extra}), 0.15, "depth");
+        const Real e2 =
+            run_error(from_case("simple_wave", {"particles.count=200", extra}), 0.15, "depth");
+        ASSERT_TRUE(std::isfinite(e1) && std::isfinite(e2)) << extra;
+        EXPECT_GE(std::log2(e1 / e2), 1.8) << extra;
+    }
+}
+
+TEST(ShallowWaterFactory, OpenBoundaryCountsOutflow) {
+    auto sim = from_text(R"(
+[domain]
+lo = 0.0
+hi = 1.0
+boundary = "open"
+[particles]
+count = 40
+[initial]
+depth = "1"
+velocity = "1"
+)");
+    const auto &sw = dynamic_cast<const ShallowWaterSimulation &>(*sim);
+    const Real m0 = sw.solver().totals().mass;
+    while (sim->time() < 0.3) sim->step(0.3);
+    EXPECT_LT(sim->particle_count(), 40u);
+    EXPECT_NEAR(sw.solver().totals().mass + sw.solver().outflow_mass(), m0, 1e-14);
+}
