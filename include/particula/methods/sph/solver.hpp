@@ -51,6 +51,9 @@ struct StepStats {
 template <int D, class K, class S>
 class Solver {
 public:
+    /// Below this many particles the loops run on one thread (the fork costs more).
+    static constexpr std::size_t parallel_threshold = 1024;
+
     Solver(InitialData<D> init, const Settings &settings)
         : m_set(settings), m_box(init.box), m_boundary(init.boundary) {
         m_n = init.x.size();
@@ -71,11 +74,22 @@ public:
         std::iota(m_id.begin(), m_id.end(), ParticleId(1));
         for (std::size_t i = 0; i < m_n; ++i) {
             if (!m_box.contains(m_x[i]))
-                throw InputError(fmt::format("sph: particle {} lies outside the box", i + 1));
-            if (!(m_m[i] > 0)) throw InputError("sph: particle masses must be positive");
-            if (!(m_e[i] >= 0) && m_set.eos == Eos::ideal)
-                throw InputError("sph: internal energies must be non-negative");
-            if (!(m_h[i] > 0)) throw InputError("sph: initial smoothing lengths must be > 0");
+                throw InputError(
+                    fmt::format("sph: particle {} at {} lies outside the box", i + 1, m_x[i][0]));
+            if (!(m_m[i] > 0) || !std::isfinite(m_m[i]))
+                throw InputError(
+                    fmt::format("sph: particle {} has mass {} (must be > 0)", i + 1, m_m[i]));
+            if (m_set.eos == Eos::ideal && (!(m_e[i] >= 0) || !std::isfinite(m_e[i])))
+                throw InputError(
+                    fmt::format("sph: particle {} has internal energy {} (must be finite and >= 0)",
+                                i + 1, m_e[i]));
+            if (!(m_h[i] > 0) || !std::isfinite(m_h[i]))
+                throw InputError(fmt::format(
+                    "sph: particle {} has smoothing length {} (must be > 0)", i + 1, m_h[i]));
+            for (int a = 0; a < D; ++a)
+                if (!std::isfinite(m_v[i][a]))
+                    throw InputError(
+                        fmt::format("sph: particle {} has a non-finite velocity", i + 1));
         }
         m_alpha.assign(m_n, m_set.viscosity_switch == ViscositySwitch::none ? m_set.alpha
                                                                             : m_set.alpha_min);
@@ -141,7 +155,7 @@ public:
         m_e_half.resize(m_n);
         const bool evolve_e = m_set.eos == Eos::ideal;
         const auto n = static_cast<std::ptrdiff_t>(m_n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m_n > parallel_threshold)
         for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
             const auto i = std::size_t(ii);
             m_v_half[i] = m_v[i] + half * m_a[i];
@@ -157,7 +171,7 @@ public:
         ++m_step;
         if (m_set.sort_every > 0 && m_step % m_set.sort_every == 0) m_sort_pending = true;
         compute_forces(dt);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m_n > parallel_threshold)
         for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
             const auto i = std::size_t(ii);
             m_v[i] = m_v_half[i] + half * m_a[i];
@@ -276,6 +290,14 @@ private:
         if (m_e_half.size() == m_n) apply(m_e_half);
     }
 
+    /// Twice the median smoothing length of the real particles (capped by the largest).
+    Real typical_h() const {
+        std::vector<Real> hs(m_h.begin(), m_h.begin() + std::ptrdiff_t(m_n));
+        auto mid = hs.begin() + std::ptrdiff_t(m_n / 2);
+        std::nth_element(hs.begin(), mid, hs.end());
+        return std::min(2 * *mid, h_max_real());
+    }
+
     Real h_max_real() const {
         Real hmax = 0;
         for (std::size_t i = 0; i < m_n; ++i) hmax = std::max(hmax, m_h[i]);
@@ -298,7 +320,7 @@ private:
         const auto n = static_cast<std::ptrdiff_t>(m_n);
         bool failed = false;
         std::size_t failed_at = 0;
-#pragma omp parallel reduction(+ : pairs, iterations)
+#pragma omp parallel reduction(+ : pairs, iterations) if (m_n > parallel_threshold)
         {
             std::vector<Real> cr; // candidate distances
             std::vector<std::size_t> cj;
@@ -410,6 +432,10 @@ private:
         m_e.resize(m_n);
         m_h.resize(m_n);
         Real hmax = h_max_real();
+        // Cells sized for the bulk of the particles; the few with a much larger h (the hot
+        // bubble of a blast) query more cells, and are found by the others through a second
+        // grid, so that they do not inflate every particle's search.
+        const Real h_cell = typical_h();
         // The h solve may grow h by this much before the neighbour structures are rebuilt.
         Real growth = Real(1.5);
         for (int pass = 0;; ++pass) {
@@ -421,7 +447,8 @@ private:
             const std::size_t total = m_x.size();
             m_h.resize(total);
             for (std::size_t g = m_n; g < total; ++g) m_h[g] = m_h[m_source[g]];
-            m_search.build(std::span<const Vec<D>>(m_x.data(), total), m_box, support * search_h);
+            m_search.build(std::span<const Vec<D>>(m_x.data(), total), m_box,
+                           support * growth * h_cell);
             if (m_sort_pending && pass == 0) {
                 m_sort_pending = false;
                 drop_ghosts();
@@ -465,7 +492,20 @@ private:
         m_vsig.resize(m_n);
         Real hmax_all = 0;
         for (std::size_t i = 0; i < total; ++i) hmax_all = std::max(hmax_all, m_h[i]);
-        const Real radius = support * hmax_all;
+        // Particles with h above h_big are also put in a coarse grid of their own.
+        const Real h_big = std::min(hmax_all, Real(1.01) * std::max(typical_h(), h_cell));
+        m_big_index.clear();
+        m_x_big.clear();
+        for (std::size_t j = 0; j < total; ++j)
+            if (m_h[j] > h_big) {
+                m_big_index.push_back(j);
+                m_x_big.push_back(m_x[j]);
+            }
+        const bool has_big = !m_big_index.empty();
+        if (has_big)
+            m_search_big.build(std::span<const Vec<D>>(m_x_big.data(), m_x_big.size()), m_box,
+                               support * hmax_all);
+        const Real big_radius = support * hmax_all;
         const bool gradh = m_set.scheme == Scheme::gradh;
         const bool ideal = m_set.eos == Eos::ideal;
         const Real beta = m_set.beta;
@@ -473,7 +513,7 @@ private:
         std::size_t pairs = 0;
         const auto n = static_cast<std::ptrdiff_t>(m_n);
         Real dt_min = std::numeric_limits<Real>::infinity();
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs) reduction(min : dt_min)
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs) reduction(min : dt_min) if (m_n > parallel_threshold)
         for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
             const auto i = std::size_t(ii);
             const Vec<D> xi = m_x[i], vi = m_v[i];
@@ -484,12 +524,8 @@ private:
             Real de_press = 0, de_diss = 0;
             Real vsig_max = 2 * ci;
             std::size_t local_pairs = 0;
-            m_search.for_each_neighbour(xi, radius, [&](std::size_t j, const Vec<D> &dx) {
-                if (j == i) return;
+            auto interact = [&](std::size_t j, const Vec<D> &dx, Real r2) {
                 const Real hj = m_h[j];
-                const Real r2 = norm2(dx);
-                const Real reach = support * std::max(hi, hj);
-                if (r2 >= reach * reach) return;
                 const Real r = std::sqrt(r2);
                 ++local_pairs;
                 const Real gi = K::grad_factor(r, hi);
@@ -523,7 +559,27 @@ private:
                     const Real vsig_u = std::sqrt(std::abs(pi - m_p[j]) / rhobar);
                     de_diss += alpha_u * mj * vsig_u * (ei - m_e[j]) / rhobar * gbar * r;
                 }
+            };
+            // Every j with r < support max(h_i, h_j), once: from the main grid those within
+            // support max(h_i, h_big), from the coarse grid the large-h ones beyond that.
+            const Real radius = support * std::max(hi, h_big);
+            m_search.for_each_neighbour(xi, radius, [&](std::size_t j, const Vec<D> &dx, Real r2) {
+                if (j == i) return;
+                const Real reach = support * std::max(hi, m_h[j]);
+                if (r2 >= reach * reach) return;
+                interact(j, dx, r2);
             });
+            if (has_big) {
+                const Real r2_done = radius * radius;
+                m_search_big.for_each_neighbour(xi, big_radius,
+                                                [&](std::size_t k, const Vec<D> &dx, Real r2) {
+                                                    const std::size_t j = m_big_index[k];
+                                                    if (j == i || r2 < r2_done) return;
+                                                    const Real reach = support * m_h[j];
+                                                    if (r2 >= reach * reach) return;
+                                                    interact(j, dx, r2);
+                                                });
+            }
             pairs += local_pairs;
             m_a[i] = acc;
             m_de[i] = de_press + de_diss;
@@ -598,6 +654,9 @@ private:
     std::vector<ParticleId> m_id;
     std::vector<std::size_t> m_source;
     S m_search;
+    S m_search_big; ///< only the particles with a large h
+    std::vector<std::size_t> m_big_index;
+    std::vector<Vec<D>> m_x_big;
     Real m_t = 0;
     Real m_dt_next = 0;
     long m_step = 0;

@@ -1,0 +1,238 @@
+// The SPH engine on small problems: uniform states at rest, the h-rho relation, conservation of
+// momentum and energy, independence of the thread count, walls, input checks.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "particula/kernels/kernels.hpp"
+#include "particula/methods/sph/initial.hpp"
+#include "particula/methods/sph/solver.hpp"
+#include "particula/neighbours/cell_list.hpp"
+
+using namespace particula;
+using namespace particula::sph;
+
+namespace {
+
+template <int D>
+using CubicSolver = Solver<D, kernels::CubicSpline<D>, neighbours::CellList<D>>;
+
+template <int D>
+Box<D> unit_box(bool periodic = true) {
+    std::array<bool, D> per{};
+    per.fill(periodic);
+    return Box<D>(Vec<D>::filled(0), Vec<D>::filled(1), per);
+}
+
+template <int D>
+std::array<Boundary, D> all(Boundary b) {
+    std::array<Boundary, D> a{};
+    a.fill(b);
+    return a;
+}
+
+/// A periodic box with the lattice jittered and random velocities: a generic flow.
+template <int D>
+InitialData<D> random_flow(std::size_t count, Lattice kind, unsigned seed) {
+    Settings s;
+    auto ic = uniform_box<D>(unit_box<D>(), all<D>(Boundary::periodic), count, kind, 1.0, 1.5, s);
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<Real> u(-1, 1);
+    const Real dx = 1.0 / Real(count);
+    for (std::size_t i = 0; i < ic.x.size(); ++i) {
+        for (int a = 0; a < D; ++a) {
+            ic.x[i][a] += 0.2 * dx * u(gen);
+            ic.v[i][a] = 0.3 * u(gen);
+        }
+        ic.x[i] = ic.box.wrap(ic.x[i]);
+        ic.e[i] *= 1 + 0.2 * u(gen);
+    }
+    return ic;
+}
+
+template <int D>
+void check_uniform_at_rest(std::size_t count, Lattice kind) {
+    Settings s;
+    s.eta = 1.2;
+    auto ic = uniform_box<D>(unit_box<D>(), all<D>(Boundary::periodic), count, kind, 2.0, 1.0, s);
+    CubicSolver<D> sim(std::move(ic), s);
+    const auto rho = sim.rho();
+    const auto h = sim.h();
+    const auto m = sim.m();
+    for (std::size_t i = 0; i < sim.size(); ++i) {
+        ASSERT_TRUE(std::isfinite(rho[i]));
+        // Every lattice point is equivalent: equal densities to round-off.
+        EXPECT_NEAR(rho[i] / rho[0], 1, 1e-12) << i;
+        // The summed density of a lattice is close to the nominal one (kernel bias ~1e-2).
+        EXPECT_NEAR(rho[i], 2.0, 0.05);
+        // h = eta (m/rho)^(1/D) to the tolerance of the solve.
+        EXPECT_NEAR(h[i] / (s.eta * std::pow(m[i] / rho[i], 1.0 / D)), 1, 10 * s.h_tolerance);
+        for (int a = 0; a < D; ++a) EXPECT_NEAR(sim.acceleration()[i][a], 0, 1e-10);
+    }
+    sim.step(0.05);
+    for (std::size_t i = 0; i < sim.size(); ++i)
+        for (int a = 0; a < D; ++a) EXPECT_NEAR(sim.v()[i][a], 0, 1e-10);
+}
+
+} // namespace
+
+TEST(SphSolver, UniformLatticeAtRest1D) { check_uniform_at_rest<1>(50, Lattice::cubic); }
+TEST(SphSolver, UniformLatticeAtRest2D) { check_uniform_at_rest<2>(16, Lattice::cubic); }
+TEST(SphSolver, UniformLatticeAtRest3D) { check_uniform_at_rest<3>(8, Lattice::cubic); }
+TEST(SphSolver, UniformBccAtRest3D) { check_uniform_at_rest<3>(8, Lattice::bcc); }
+
+TEST(SphSolver, OmegaIsTheDensityDerivative) {
+    // Omega = 1 + h/(D rho) d rho/dh at fixed positions: compare with a centred difference of the
+    // summed density of one particle of a jittered 2D flow.
+    auto ic = random_flow<2>(12, Lattice::cubic, 7);
+    const Settings s;
+    CubicSolver<2> sim(ic, s);
+    using K = kernels::CubicSpline<2>;
+    const Box<2> box = sim.box();
+    for (std::size_t i : {std::size_t(0), std::size_t(17), std::size_t(100)}) {
+        const Real h = sim.h()[i];
+        auto rho_at = [&](Real hh) {
+            Real r = 0;
+            for (std::size_t j = 0; j < sim.size(); ++j)
+                r += sim.m()[j] * K::w(norm(box.separation(sim.x()[i], sim.x()[j])), hh);
+            return r;
+        };
+        const Real eps = 1e-6 * h;
+        const Real drho = (rho_at(h + eps) - rho_at(h - eps)) / (2 * eps);
+        const Real rho = rho_at(h);
+        EXPECT_NEAR(sim.rho()[i], rho, 1e-12 * rho);
+        EXPECT_NEAR(sim.omega()[i], 1 + h / (2 * rho) * drho, 1e-7);
+    }
+}
+
+TEST(SphSolver, MomentumConservedToRoundOff) {
+    for (auto scheme : {Scheme::gradh, Scheme::lecture}) {
+        Settings s;
+        s.scheme = scheme;
+        s.balsara = true;
+        s.viscosity_switch = ViscositySwitch::cullen_dehnen;
+        CubicSolver<3> sim(random_flow<3>(8, Lattice::bcc, 3), s);
+        Real scale = 0;
+        for (std::size_t i = 0; i < sim.size(); ++i) scale += sim.m()[i] * norm(sim.v()[i]);
+        const Vec<3> p0 = sim.total_momentum();
+        for (int k = 0; k < 10; ++k) sim.step(1.0);
+        const Vec<3> p1 = sim.total_momentum();
+        for (int a = 0; a < 3; ++a) {
+            ASSERT_TRUE(std::isfinite(p1[a]));
+            EXPECT_LT(std::abs(p1[a] - p0[a]) / scale, 1e-12) << "axis " << a;
+        }
+    }
+}
+
+TEST(SphSolver, EnergyErrorFallsWithTheTimeStep) {
+    // Kick-drift-kick is second order: halving the CFL number divides the energy error after a
+    // fixed time by about 4 (band [2.5, 6] for the higher-order remainder).
+    auto run = [](Real cfl) {
+        Settings s;
+        s.cfl = cfl;
+        s.force_factor = cfl;
+        s.alpha_u = 1;
+        CubicSolver<2> sim(random_flow<2>(16, Lattice::cubic, 11), s);
+        const Real e0 = sim.kinetic_energy() + sim.thermal_energy();
+        while (sim.time() < 0.05) sim.step(0.05);
+        const Real e1 = sim.kinetic_energy() + sim.thermal_energy();
+        EXPECT_TRUE(std::isfinite(e1));
+        return std::abs(e1 - e0) / e0;
+    };
+    const Real a = run(0.2), b = run(0.1);
+    EXPECT_LT(a, 1e-3);
+    const Real ratio = a / b;
+    EXPECT_GT(ratio, 2.5) << a << " " << b;
+    EXPECT_LT(ratio, 6.0) << a << " " << b;
+}
+
+TEST(SphSolver, ResultsIndependentOfThreadCount) {
+    // Gather loops: each particle sums its neighbours in the cell list's order whatever the
+    // thread that handles it, so the results agree bit for bit (tolerance 0).
+    auto run = [](int threads) {
+        omp_set_num_threads(threads);
+        Settings s;
+        s.viscosity_switch = ViscositySwitch::morris_monaghan;
+        s.balsara = true;
+        CubicSolver<2> sim(random_flow<2>(40, Lattice::cubic, 5), s); // above the threshold
+        for (int k = 0; k < 20; ++k) sim.step(1.0);
+        return std::vector<Vec<2>>(sim.x().begin(), sim.x().end());
+    };
+    const auto one = run(1), two = run(2);
+    omp_set_num_threads(omp_get_num_procs());
+    ASSERT_EQ(one.size(), two.size());
+    for (std::size_t i = 0; i < one.size(); ++i)
+        for (int a = 0; a < 2; ++a) EXPECT_EQ(one[i][a], two[i][a]) << i;
+}
+
+TEST(SphSolver, WallsKeepAUniformStateAtRest) {
+    // Reflecting walls on x (mirror particles), periodic y: no spurious wall force.
+    Settings s;
+    const Box<2> box(Vec<2>{{0, 0}}, Vec<2>{{1, 0.25}}, {false, true});
+    auto ic =
+        uniform_box<2>(box, {Boundary::wall, Boundary::periodic}, 32, Lattice::cubic, 1.0, 2.5, s);
+    CubicSolver<2> sim(std::move(ic), s);
+    for (int k = 0; k < 30; ++k) sim.step(1.0);
+    for (std::size_t i = 0; i < sim.size(); ++i)
+        for (int a = 0; a < 2; ++a) EXPECT_NEAR(sim.v()[i][a], 0, 1e-10) << i;
+}
+
+TEST(SphSolver, RejectsBadInput) {
+    Settings s;
+    auto ic = uniform_box<1>(unit_box<1>(), {Boundary::periodic}, 20, Lattice::cubic, 1, 1, s);
+    {
+        auto bad = ic;
+        bad.x[3][0] = 1.5;
+        EXPECT_THROW((CubicSolver<1>(bad, s)), InputError);
+    }
+    {
+        auto bad = ic;
+        bad.m[0] = -1;
+        EXPECT_THROW((CubicSolver<1>(bad, s)), InputError);
+    }
+    {
+        auto bad = ic;
+        bad.e[5] = std::nan("");
+        try {
+            CubicSolver<1> sim(bad, s);
+            FAIL() << "a NaN energy was accepted";
+        } catch (const Error &e) {
+            EXPECT_NE(std::string(e.what()).find("particle 6"), std::string::npos) << e.what();
+        }
+    }
+}
+
+TEST(SphSolver, NonFiniteStateStopsTheRun) {
+    Settings s;
+    auto ic = uniform_box<1>(unit_box<1>(), {Boundary::periodic}, 20, Lattice::cubic, 1, 1, s);
+    ic.e[4] = 1e308; // overflows the pressure force
+    ic.v[4][0] = 1e308;
+    try {
+        CubicSolver<1> sim(ic, s);
+        for (int k = 0; k < 5; ++k) sim.step(1.0);
+        FAIL() << "no error";
+    } catch (const RunError &e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("non-finite"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("step"), std::string::npos) << msg;
+    }
+}
+
+TEST(SphInitial, LatticesAndSedovInjection) {
+    Settings s;
+    const auto box = unit_box<3>();
+    auto ic = uniform_box<3>(box, all<3>(Boundary::periodic), 8, Lattice::bcc, 2.0, 0.1, s);
+    EXPECT_EQ(ic.x.size(), 2u * 6 * 6 * 6); // bcc cells of side dx 2^(1/3): round(8/1.26) = 6
+    Real mass = 0;
+    for (Real m : ic.m) mass += m;
+    EXPECT_NEAR(mass, 2.0, 1e-12);
+    for (const auto &x : ic.x) EXPECT_TRUE(box.contains(x));
+    Real e0 = 0;
+    for (std::size_t i = 0; i < ic.x.size(); ++i) e0 += ic.m[i] * ic.e[i];
+    inject_energy<3, kernels::CubicSpline<3>>(ic, Vec<3>::filled(0.5), 3.0);
+    Real e1 = 0;
+    for (std::size_t i = 0; i < ic.x.size(); ++i) e1 += ic.m[i] * ic.e[i];
+    EXPECT_NEAR(e1 - e0, 3.0, 1e-12);
+}
