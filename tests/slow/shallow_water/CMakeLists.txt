@@ -1,0 +1,1 @@
+particula_add_tests(LABEL slow DEPENDS particula::shallow_water)
