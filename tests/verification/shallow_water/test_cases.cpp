@@ -67,11 +67,14 @@ TEST(ShallowWaterCases, LakeAtRestFor1000Steps) {
 }
 
 TEST(ShallowWaterCases, SimpleWaveSecondOrder) {
-    std::vector<Real> l1;
+    std::vector<Real> l1, drift;
     for (std::size_t n : {100u, 200u, 400u, 800u}) {
         CaseRun r = make("simple_wave", {count(n)});
         const Real m0 = r.sw().solver().totals().mass;
+        const Real e0 = r.sw().solver().totals().energy;
         advance(r, r.t_end);
+        // Smooth flow: the energy changes only by the discretisation error, O(h^2).
+        drift.push_back(std::abs(r.sw().solver().totals().energy / e0 - 1));
         const auto &e = field(r.sim->errors(), "depth");
         ASSERT_TRUE(std::isfinite(e.l1));
         EXPECT_NEAR(r.sw().solver().totals().mass, m0, 1e-14 * m0);
@@ -83,6 +86,10 @@ TEST(ShallowWaterCases, SimpleWaveSecondOrder) {
                 : "");
     }
     for (std::size_t k = 2; k < l1.size(); ++k) EXPECT_GE(std::log2(l1[k - 1] / l1[k]), 1.8);
+    for (std::size_t k = 1; k < drift.size(); ++k) {
+        EXPECT_GE(std::log2(drift[k - 1] / drift[k]), 1.8);
+        std::printf("simple_wave N=%d: relative energy change %.3e\n", 100 << k, drift[k]);
+    }
 }
 
 TEST(ShallowWaterCases, ThackerExactUpToTimeIntegration) {
