@@ -63,9 +63,10 @@ ScalarProblem read_scalar_problem(io::Config &cfg) {
         p.left = p.right = ScalarBoundary::periodic;
     } else {
         auto side = [&](const char *key) {
-            return cfg.choice(key, {"outflow", "inflow"}, "outflow") == "inflow"
-                       ? ScalarBoundary::inflow
-                       : ScalarBoundary::outflow;
+            const std::string b = cfg.choice(key, {"open", "outflow", "inflow"}, "open");
+            return b == "inflow"    ? ScalarBoundary::inflow
+                   : b == "outflow" ? ScalarBoundary::outflow
+                                    : ScalarBoundary::open;
         };
         p.left = side("domain.left");
         p.right = side("domain.right");

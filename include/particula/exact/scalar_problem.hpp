@@ -4,7 +4,7 @@
 //   equation.flux      "burgers" | "traffic" | "quartic" | "buckley_leverett" | expression in u
 //   equation.a         Buckley-Leverett parameter (default 0.5)
 //   domain.xmin, domain.xmax, domain.periodic (default false)
-//   domain.left, domain.right   "outflow" | "inflow" (bounded domains; default outflow)
+//   domain.left, domain.right   "open" (default) | "outflow" | "inflow" (bounded domains)
 //   domain.left_value, domain.right_value   inflow values (default: the initial data there)
 //   initial.kind       "expression" (default) | "riemann"
 //   initial.u          expression in x; initial.jumps = [x...] lists its discontinuities
@@ -23,12 +23,14 @@
 
 namespace particula::exact {
 
-enum class ScalarBoundary { periodic, outflow, inflow };
+/// `open` (the default): characteristics that enter carry the initial boundary value, those that
+/// leave go (the particle method inserts the value, finite volumes extrapolate).
+enum class ScalarBoundary { periodic, open, outflow, inflow };
 
 struct ScalarProblem {
     flux::Flux flux;
     Real xmin = 0, xmax = 1;
-    ScalarBoundary left = ScalarBoundary::outflow, right = ScalarBoundary::outflow;
+    ScalarBoundary left = ScalarBoundary::open, right = ScalarBoundary::open;
     Real left_value = 0, right_value = 0;
     std::function<Real(Real)> u0; ///< initial data (periodic: wrapped into [xmin, xmax))
     std::vector<Real> jumps;      ///< sorted discontinuities of u0

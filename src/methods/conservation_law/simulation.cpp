@@ -27,6 +27,7 @@ SolverSettings complete(SolverSettings s, const exact::ScalarProblem &p) {
         case exact::ScalarBoundary::periodic:
             return Boundary::periodic;
         case exact::ScalarBoundary::inflow:
+        case exact::ScalarBoundary::open:
             return Boundary::inflow;
         case exact::ScalarBoundary::outflow:
             break;
