@@ -53,19 +53,54 @@ SodResult run_sod(std::size_t count, const Settings &s, Real t_end = 0.2) {
 
 } // namespace
 
-TEST(SphSod, ErrorsAndObservedOrder) {
-    const Settings s = sod_settings();
+TEST(SphSod, ObservedOrderOfTheDensityError) {
+    // At a shock and a contact every shock-capturing scheme is first order in L1 (the smooth
+    // rarefaction converges faster), so the observed order of the density error lies near 1:
+    // band [0.8, 1.5] per doubling (0.8 is the issue's floor).
+    Settings s = sod_settings();
+    s.eta = 1.0; // the case default in 1D for the B-splines (no lattice bias, docs/methods/sph.md)
     SodResult prev;
     Real prev_n = 0;
     for (std::size_t n : {100, 200, 400}) {
         const SodResult r = run_sod(n, s);
         fmt::print("sod n_left={} steps={} L1 rho={:.4e} v={:.4e} p={:.4e} e={:.4e} ({:.2f} s)\n",
                    n, r.steps, r.l1_rho, r.l1_v, r.l1_p, r.l1_e, r.seconds);
+        ASSERT_TRUE(std::isfinite(r.l1_rho));
         if (prev_n > 0) {
             const Real order = std::log(prev.l1_rho / r.l1_rho) / std::log(Real(n) / prev_n);
             fmt::print("  observed order (rho) {:.3f}\n", order);
+            EXPECT_GE(order, 0.8);
+            EXPECT_LE(order, 1.5);
         }
         prev = r;
         prev_n = Real(n);
     }
+}
+
+TEST(SphSod, PySphSetUp) {
+    // PySPH's sod_shocktube set-up: x in [-0.5, 0.5], 640 | 80 equal-mass particles, t = 0.15.
+    // PySPH's grad-h scheme (mpm) reaches L1(rho) = 2.64e-3 there (issue 5, measured on this
+    // kind of machine); ours must be no larger.
+    Settings s = sod_settings();
+    s.eta = 1.0;
+    const SodResult r = run_sod(640, s, 0.15);
+    fmt::print("PySPH set-up: L1 rho={:.4e} v={:.4e} p={:.4e} e={:.4e} in {:.2f} s ({} steps)\n",
+               r.l1_rho, r.l1_v, r.l1_p, r.l1_e, r.seconds, r.steps);
+    ASSERT_TRUE(std::isfinite(r.l1_rho));
+    EXPECT_LE(r.l1_rho, 2.64e-3);
+}
+
+TEST(SphSod, LectureSchemeConvergesToo) {
+    // The lecture's equations (symmetric kernel average, no grad-h terms) on the same tube:
+    // the same first-order band, checked over one doubling.
+    Settings s = sod_settings();
+    s.eta = 1.0;
+    s.scheme = Scheme::lecture;
+    const SodResult a = run_sod(100, s), b = run_sod(200, s);
+    ASSERT_TRUE(std::isfinite(a.l1_rho) && std::isfinite(b.l1_rho));
+    const Real order = std::log(a.l1_rho / b.l1_rho) / std::log(2.0);
+    fmt::print("lecture scheme: L1 rho {:.4e} -> {:.4e}, order {:.3f}\n", a.l1_rho, b.l1_rho,
+               order);
+    EXPECT_GE(order, 0.7);
+    EXPECT_LE(order, 1.5);
 }
