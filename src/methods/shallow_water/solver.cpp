@@ -49,7 +49,8 @@ Solver::Solver(Options options, std::vector<Real> x, std::vector<Real> h, std::v
     m_next_id = ParticleId(n + 1);
     apply_boundaries();
     sort_particles();
-    // One evaluation so that the first CFL step sees the velocity gradient.
+    // One evaluation up front: a degenerate neighbourhood in the initial data is reported
+    // before the run starts.
     m_y.resize(3 * n);
     std::copy(m_x.begin(), m_x.end(), m_y.begin());
     std::copy(m_h.begin(), m_h.end(), m_y.begin() + std::ptrdiff_t(n));
@@ -71,7 +72,7 @@ void Solver::build_extended(const std::vector<Real> &y) {
     };
     m_order.resize(n);
     std::iota(m_order.begin(), m_order.end(), std::size_t(0));
-    std::vector<Real> &xw = m_eq; // scratch: wrapped positions
+    std::vector<Real> &xw = m_xw;
     xw.resize(n);
     for (std::size_t i = 0; i < n; ++i) xw[i] = wrap(y[i]);
     auto by_x = [&](std::size_t a, std::size_t b) { return xw[a] < xw[b]; };
@@ -179,7 +180,6 @@ void Solver::rhs(const std::vector<Real> &y, std::vector<Real> &dydt) {
     const Real g = m_opt.gravity;
     build_extended(y);
     dydt.resize(3 * n);
-    m_last_ux.resize(n);
     const std::size_t ne = m_ex.size();
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t p = m_epos[i];
@@ -202,7 +202,6 @@ void Solver::rhs(const std::vector<Real> &y, std::vector<Real> &dydt) {
             ux = 0;
             for (std::size_t k = 0; k < wu.size(); ++k) ux += wu_g[k] * m_eu[wu.first + k];
         }
-        m_last_ux[i] = ux;
         dydt[i] = y[2 * n + i];
         dydt[n + i] = -y[n + i] * ux;
         dydt[2 * n + i] = -g * etax;
@@ -348,12 +347,10 @@ void Solver::apply_boundaries() {
             }
             m_x[k] = m_x[i], m_h[k] = m_h[i], m_u[k] = m_u[i], m_m[k] = m_m[i];
             if (!m_id.empty()) m_id[k] = m_id[i];
-            if (k < m_last_ux.size() && i < m_last_ux.size()) m_last_ux[k] = m_last_ux[i];
             ++k;
         }
         m_x.resize(k), m_h.resize(k), m_u.resize(k), m_m.resize(k);
         if (!m_id.empty()) m_id.resize(k);
-        if (m_last_ux.size() > k) m_last_ux.resize(k);
         if (k < m_opt.stencil_count)
             throw RunError(fmt::format("shallow water: only {} particles left in the domain at "
                                        "t = {}",
@@ -376,16 +373,16 @@ void Solver::sort_particles() {
         for (std::size_t i = 0; i < n; ++i) out[i] = col[perm[i]];
         col.swap(out);
     };
-    apply(m_x), apply(m_h), apply(m_u), apply(m_m), apply(m_id), apply(m_last_ux);
+    apply(m_x), apply(m_h), apply(m_u), apply(m_m), apply(m_id);
 }
 
 void Solver::merge_close() {
     // Merge neighbours closer than min_gap: the pair's mass and momentum go to one particle
     // at their centre of mass, whose depth keeps the pair's total length m/h.
     const std::size_t n = m_x.size();
-    std::vector<Real> x, h, u, m, ux;
+    std::vector<Real> x, h, u, m;
     std::vector<ParticleId> id;
-    x.reserve(n), h.reserve(n), u.reserve(n), m.reserve(n), id.reserve(n), ux.reserve(n);
+    x.reserve(n), h.reserve(n), u.reserve(n), m.reserve(n), id.reserve(n);
     std::size_t i = 0;
     while (i < n) {
         if (i + 1 < n && m_x[i + 1] - m_x[i] < m_opt.min_gap) {
@@ -396,13 +393,11 @@ void Solver::merge_close() {
                                                      : (ma * m_h[i] + mb * m_h[i + 1]) / mt);
             m.push_back(mt);
             id.push_back(std::min(m_id[i], m_id[i + 1]));
-            ux.push_back(i + 1 < m_last_ux.size() ? 0.5 * (m_last_ux[i] + m_last_ux[i + 1]) : 0);
             ++m_merged;
             i += 2;
         } else {
             x.push_back(m_x[i]), h.push_back(m_h[i]), u.push_back(m_u[i]), m.push_back(m_m[i]);
             id.push_back(m_id[i]);
-            ux.push_back(i < m_last_ux.size() ? m_last_ux[i] : 0);
             ++i;
         }
     }
@@ -410,7 +405,7 @@ void Solver::merge_close() {
     if (x.size() < m_opt.stencil_count)
         throw RunError(
             fmt::format("shallow water: merging left {} particles at t = {}", x.size(), m_t));
-    m_x.swap(x), m_h.swap(h), m_u.swap(u), m_m.swap(m), m_id.swap(id), m_last_ux.swap(ux);
+    m_x.swap(x), m_h.swap(h), m_u.swap(u), m_m.swap(m), m_id.swap(id);
 }
 
 void Solver::insert_into_gaps() {
@@ -421,7 +416,7 @@ void Solver::insert_into_gaps() {
     bool any = false;
     for (std::size_t i = 0; i + 1 < n && !any; ++i) any = m_x[i + 1] - m_x[i] > m_opt.max_gap;
     if (!any) return;
-    std::vector<Real> x, h, u, m, ux;
+    std::vector<Real> x, h, u, m;
     std::vector<ParticleId> id;
     const std::vector<Real> xs = m_x;
     for (std::size_t i = 0; i < n; ++i) {
@@ -431,7 +426,6 @@ void Solver::insert_into_gaps() {
         if (gap) mi -= 0.25 * m_m[i];
         x.push_back(m_x[i]), h.push_back(m_h[i]), u.push_back(m_u[i]), m.push_back(mi);
         id.push_back(m_id[i]);
-        ux.push_back(i < m_last_ux.size() ? m_last_ux[i] : 0);
         if (!gap) continue;
         const Real ma = 0.25 * m_m[i], mb = 0.25 * m_m[i + 1];
         const Real mid = 0.5 * (m_x[i] + m_x[i + 1]);
@@ -457,10 +451,9 @@ void Solver::insert_into_gaps() {
         u.push_back((ma * m_u[i] + mb * m_u[i + 1]) / (ma + mb));
         m.push_back(ma + mb);
         id.push_back(m_next_id++);
-        ux.push_back(0.5 * (ux.back() + (i + 1 < m_last_ux.size() ? m_last_ux[i + 1] : 0)));
         ++m_inserted;
     }
-    m_x.swap(x), m_h.swap(h), m_u.swap(u), m_m.swap(m), m_id.swap(id), m_last_ux.swap(ux);
+    m_x.swap(x), m_h.swap(h), m_u.swap(u), m_m.swap(m), m_id.swap(id);
 }
 
 Totals Solver::totals() const {

@@ -127,11 +127,12 @@ private:
     integrators::RungeKutta<std::vector<Real>> m_rk;
     mls::Fitter<1> m_fitter;
     mls::Stencil<1> m_stencil;
-    std::vector<Real> m_y, m_last_ux;
+    std::vector<Real> m_y;
 
     // Work arrays of one right-hand side evaluation, kept to avoid allocation.
     std::vector<std::size_t> m_order;
-    std::vector<Real> m_ex, m_eh, m_eu, m_eeta, m_eq;
+    std::vector<Real> m_xw; ///< positions wrapped into the domain
+    std::vector<Real> m_ex, m_eh, m_eu, m_eeta;
     std::vector<std::size_t> m_esrc; ///< particle each extended entry copies
     std::vector<std::size_t> m_epos; ///< extended index of each particle
     std::vector<char> m_edry;        ///< the dry ghost at a free end (h = 0)
