@@ -1,5 +1,8 @@
 #include "particula/methods/conservation_law/factory.hpp"
 
+#include <array>
+#include <span>
+
 #include <fmt/format.h>
 
 #include "particula/exact/scalar_problem.hpp"
@@ -18,6 +21,19 @@ std::unique_ptr<Simulation> make_conservation_law(io::Config &cfg) {
     const Real factor =
         cfg.real("conservation_law.d_max", Real(4) / 3, io::Bounds{1, 2, true, false});
     s.d_max = factor * problem.length() / Real(count);
+    if (cfg.has("source.g")) {
+        // Sect. 7 of the paper: no exact solution, conservation only up to the source.
+        const expr::Expression g = cfg.expression("source.g", {"x", "u"});
+        s.source = [g](Real x, Real u) {
+            const std::array<Real, 2> v{x, u};
+            return g(std::span<const Real>(v));
+        };
+        s.dt = cfg.real("time.dt", std::nullopt, io::Bounds::positive());
+        s.d_min = cfg.real("conservation_law.d_min", 1e-3, io::Bounds{0, 1, false, true}) *
+                  problem.length() / Real(count);
+        problem.riemann.reset();
+        problem.lax_oleinik.reset();
+    }
     if (s.shocks == ShockTreatment::track) {
         const flux::Curvature c = problem.flux.curvature(problem.u_min, problem.u_max);
         if (c != flux::Curvature::convex && c != flux::Curvature::concave)

@@ -80,6 +80,14 @@ ParticleSolver::ParticleSolver(SolverSettings settings, const std::vector<Real> 
         throw InputError(fmt::format("conservation law: flux '{}' is linear on [{}, {}]",
                                      s.flux.name(), umin, umax));
     m_convex = c == flux::Curvature::convex;
+    if (s.source) {
+        if (!(s.dt > 0) || !std::isfinite(s.dt))
+            throw InputError("conservation law: a source term needs a time step dt > 0");
+        if (!(s.d_min >= 0) || !(s.d_min < s.d_max))
+            throw InputError("conservation law: with a source, 0 <= d_min < d_max");
+        if (s.shocks != ShockTreatment::merge)
+            throw InputError("conservation law: a source term needs shocks = \"merge\"");
+    }
 
     std::size_t prev = none;
     for (std::size_t k = 0; k < xs.size(); ++k) {
@@ -165,7 +173,7 @@ std::size_t ParticleSolver::insert_after(std::size_t i, Real x, Real u) {
 }
 
 void ParticleSolver::schedule_pair(std::size_t i) {
-    if (!has_next(i)) return;
+    if (m_settings.source || !has_next(i)) return;
     const std::size_t j = m_next[i];
     if (j == i) return;
     const Real gap0 = m_X[j] + (wraps(i) ? period() : 0) - m_X[i];
@@ -181,6 +189,7 @@ void ParticleSolver::schedule_pair(std::size_t i) {
 }
 
 void ParticleSolver::schedule_inflow() {
+    if (m_settings.source) return;
     if (m_settings.left == Boundary::inflow && m_head != none && m_c[m_head] > 0) {
         const Real t = (m_settings.lo + m_settings.d_max - m_X[m_head]) / m_c[m_head];
         m_queue.push({std::max(t, m_t), EventKind::inflow_left, m_head, m_head, m_version[m_head],
@@ -207,7 +216,76 @@ bool ParticleSolver::valid(const Event &e) const {
     return false;
 }
 
+Real ParticleSolver::source_step(Real t_stop) {
+    const Real t0 = m_t;
+    const SolverSettings &st = m_settings;
+    Real h = std::min(st.dt, t_stop - m_t);
+    if (!(h > 0)) return 0;
+    if (t_stop - (m_t + h) < 1e-9 * st.dt) h = t_stop - m_t;
+    const flux::Flux &f = st.flux;
+    std::vector<std::size_t> order;
+    order.reserve(m_count);
+    for (std::size_t i = m_head;;) {
+        order.push_back(i);
+        i = m_next[i];
+        if (i == none || i == m_head) break;
+    }
+    std::vector<Real> xn(order.size()), un(order.size());
+    for (std::size_t r = 0; r < order.size(); ++r) {
+        const std::size_t i = order[r];
+        // Classical RK4 on x' = f'(u), u' = g(x, u).
+        const Real x = pos(i), u = m_u[i];
+        const Real k1x = f.df(u), k1u = st.source(x, u);
+        const Real k2x = f.df(u + 0.5 * h * k1u),
+                   k2u = st.source(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
+        const Real k3x = f.df(u + 0.5 * h * k2u),
+                   k3u = st.source(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
+        const Real k4x = f.df(u + h * k3u), k4u = st.source(x + h * k3x, u + h * k3u);
+        xn[r] = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+        un[r] = u + h / 6 * (k1u + 2 * k2u + 2 * k3u + k4u);
+        if (!std::isfinite(xn[r]) || !std::isfinite(un[r]))
+            throw RunError(fmt::format("conservation law: particle {} became non-finite at t = {} "
+                                       "(x = {}, u = {})",
+                                       m_id[i], m_t + h, xn[r], un[r]));
+    }
+    m_t = t0 + h == t_stop || t_stop - (t0 + h) < 1e-12 * st.dt ? t_stop : t0 + h;
+    for (std::size_t r = 0; r < order.size(); ++r) set_state(order[r], xn[r], un[r]);
+    // Management: merge pairs closer than d_min (or crossed), split gaps wider than d_max.
+    std::size_t i = m_head, visited = 0;
+    const std::size_t limit = 4 * m_count + 16;
+    while (i != none && has_next(i) && visited++ < limit) {
+        const Real gap = pos_next(i) - pos(i);
+        const std::size_t before = m_count;
+        if (gap < st.d_min) {
+            merge(i);
+            if (m_count < before) continue;
+        } else if (gap > st.d_max) {
+            split(i);
+            continue;
+        }
+        i = m_next[i];
+        if (i == m_head) break;
+    }
+    if (st.left == Boundary::inflow && m_c[m_head] > 0 && pos(m_head) - st.lo > st.d_max) {
+        const std::size_t first = m_head;
+        const std::size_t k = new_slot();
+        set_state(k, st.lo, st.left_value);
+        m_next[k] = first;
+        m_prev[first] = k;
+        m_head = k;
+        ++m_counters.insertions;
+    }
+    if (st.right == Boundary::inflow && m_c[m_tail] < 0 && st.hi - pos(m_tail) > st.d_max) {
+        insert_after(m_tail, st.hi, st.right_value);
+        ++m_counters.insertions;
+    }
+    prune_ends();
+    ++m_counters.events;
+    return m_t - t0;
+}
+
 Real ParticleSolver::advance(Real t_stop) {
+    if (m_settings.source) return source_step(t_stop);
     const Real t0 = m_t;
     bool processed = false;
     while (!m_queue.empty()) {

@@ -158,3 +158,37 @@ count = 10
 )toml"),
                  particula::InputError);
 }
+
+namespace {
+
+// Max error over the obstacle against the steady state u = 2 + cos(pi x) (u u_x = b' u).
+Real obstacle_error(int count, Real dt) {
+    auto cfg = particula::io::Config::from_file(
+        std::string(PARTICULA_SOURCE_DIR) + "/cases/burgers_obstacle.toml",
+        {"particles.count=" + std::to_string(count), "time.dt=" + std::to_string(dt)});
+    auto sim = make_conservation_law(cfg);
+    while (sim->time() < 4.0) sim->step(4.0);
+    auto *cl = dynamic_cast<ConservationLawSimulation *>(sim.get());
+    const auto rec = cl->solver().reconstruction();
+    Real err = 0;
+    for (std::size_t k = 0; k + 1 < rec.size(); ++k) {
+        if (!(rec[k + 1].x > rec[k].x) || rec[k].x < 4.55 || rec[k + 1].x > 5.45) continue;
+        const Real x = 0.5 * (rec[k].x + rec[k + 1].x);
+        const Real v =
+            cl->problem().flux.interpolant(x, rec[k].x, rec[k].u, rec[k + 1].x, rec[k + 1].u);
+        err = std::max(err, std::abs(v - (2 + std::cos(M_PI * x))));
+    }
+    return err;
+}
+
+} // namespace
+
+TEST(ParticleSolver, SourceTermReachesTheSteadyStateOverTheObstacle) {
+    // RK4 characteristics, but the source jumps at x = 4.5 (b' = -pi there, 0 before): a fixed
+    // step across the jump is first order (the paper's Sect. 8 notes the special care this
+    // needs), so the band is order 1.
+    const Real e1 = obstacle_error(200, 0.01), e2 = obstacle_error(400, 0.005);
+    ASSERT_TRUE(std::isfinite(e1) && std::isfinite(e2));
+    EXPECT_LT(e1, 2e-2);
+    EXPECT_GT(e1 / e2, 1.7);
+}

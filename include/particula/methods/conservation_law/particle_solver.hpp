@@ -21,6 +21,7 @@
 // Both conserve the total (signed) area to round-off.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <queue>
 #include <vector>
 
@@ -42,6 +43,12 @@ struct SolverSettings {
     Real right_value = 0; ///< inflow value at hi
     Real d_max = 0;       ///< a spreading gap is split when it reaches d_max (> 0)
     ShockTreatment shocks = ShockTreatment::merge;
+    /// Balance law u_t + f(u)_x = g(x, u) (Sect. 7): the characteristic ODE x' = f'(u),
+    /// u' = g(x, u) is integrated by RK4 with the fixed step dt, pairs closer than d_min are
+    /// merged and gaps wider than d_max split after every step.  Empty: no source, exact events.
+    std::function<Real(Real, Real)> source;
+    Real dt = 0;
+    Real d_min = 0;
 };
 
 /// A point of a piecewise solution: consecutive nodes with x1 < x2 bound a similarity
@@ -135,6 +142,7 @@ private:
     void schedule_inflow();
     bool valid(const Event &e) const;
     void move_to(Real t);
+    Real source_step(Real t_stop);
     void process(const Event &e);
     void merge(std::size_t i);
     void split(std::size_t i); ///< insert a particle in the middle of the gap after i
