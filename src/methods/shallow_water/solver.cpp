@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numeric>
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "particula/core/error.hpp"
 #include "particula/mls/neighbours.hpp"
@@ -15,16 +17,17 @@ namespace particula::shallow_water {
 Solver::Solver(Options options, std::vector<Real> x, std::vector<Real> h, std::vector<Real> u,
                std::vector<Real> m, std::function<Real(Real)> bathymetry)
     : m_opt(options), m_x(std::move(x)), m_h(std::move(h)), m_u(std::move(u)), m_m(std::move(m)),
-      m_bed(std::move(bathymetry)), m_rk(options.scheme), m_fitter(options.fit) {
+      m_bed(std::move(bathymetry)), m_rk(options.scheme) {
+    m_work.push_back(Workspace{mls::Fitter<1>(m_opt.fit), {}, {}});
     const std::size_t n = m_x.size();
     if (m_h.size() != n || m_u.size() != n || m_m.size() != n)
         throw InputError("shallow water: x, h, u and m must have the same length");
     if (!(m_opt.hi > m_opt.lo)) throw InputError("shallow water: domain needs hi > lo");
     if (!(m_opt.gravity > 0)) throw InputError("shallow water: gravity must be positive");
-    if (m_opt.stencil_count < m_fitter.min_neighbours() + 1)
+    if (m_opt.stencil_count < m_work.front().fitter.min_neighbours() + 1)
         throw InputError(fmt::format("shallow water: an order {} fit needs at least {} "
                                      "neighbours per stencil, got {}",
-                                     m_opt.fit.order, m_fitter.min_neighbours() + 1,
+                                     m_opt.fit.order, m_work.front().fitter.min_neighbours() + 1,
                                      m_opt.stencil_count));
     if (n < m_opt.stencil_count)
         throw InputError(fmt::format("shallow water: {} particles are fewer than the {} of one "
@@ -181,31 +184,47 @@ void Solver::rhs(const std::vector<Real> &y, std::vector<Real> &dydt) {
     build_extended(y);
     dydt.resize(3 * n);
     const std::size_t ne = m_ex.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t p = m_epos[i];
-        const mls::Window w = m_opt.neighbours == NeighbourMode::nearest
-                                  ? mls::nearest_window(m_ex, p, m_opt.stencil_count)
-                                  : mls::radius_window(m_ex, p, m_opt.radius, m_opt.stencil_count);
-        fit_window(w, p, i, y);
-        const auto wg = m_stencil.gradient(0);
-        Real ux = 0, etax = 0;
-        for (std::size_t k = 0; k < w.size(); ++k) {
-            ux += wg[k] * m_eu[w.first + k];
-            etax += wg[k] * m_eeta[w.first + k];
+    // The fits are independent: threads share the particles, each with its own work arrays, and
+    // every particle's result is the same whatever the thread count.
+    const int threads = n >= parallel_threshold ? omp_get_max_threads() : 1;
+    while (m_work.size() < std::size_t(threads))
+        m_work.push_back(Workspace{mls::Fitter<1>(m_opt.fit), {}, {}});
+    std::exception_ptr error;
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < std::ptrdiff_t(n); ++ii) {
+        const auto i = std::size_t(ii);
+        Workspace &ws = m_work[std::size_t(omp_get_thread_num())];
+        try {
+            const std::size_t p = m_epos[i];
+            const mls::Window w =
+                m_opt.neighbours == NeighbourMode::nearest
+                    ? mls::nearest_window(m_ex, p, m_opt.stencil_count)
+                    : mls::radius_window(m_ex, p, m_opt.radius, m_opt.stencil_count);
+            fit_window(ws, w, p, i, y);
+            const auto wg = ws.stencil.gradient(0);
+            Real ux = 0, etax = 0;
+            for (std::size_t k = 0; k < w.size(); ++k) {
+                ux += wg[k] * m_eu[w.first + k];
+                etax += wg[k] * m_eeta[w.first + k];
+            }
+            const bool dry_first = m_edry[w.first] != 0, dry_last = m_edry[w.last - 1] != 0;
+            if (dry_first || dry_last) {
+                // The velocity of the fluid ends at the front: fit it over the particles only.
+                const mls::Window wu{w.first + (dry_first ? 1 : 0), w.last - (dry_last ? 1 : 0)};
+                fit_window(ws, wu, p, i, y);
+                const auto wu_g = ws.stencil.gradient(0);
+                ux = 0;
+                for (std::size_t k = 0; k < wu.size(); ++k) ux += wu_g[k] * m_eu[wu.first + k];
+            }
+            dydt[i] = y[2 * n + i];
+            dydt[n + i] = -y[n + i] * ux;
+            dydt[2 * n + i] = -g * etax;
+        } catch (...) {
+#pragma omp critical(shallow_water_rhs_error)
+            if (!error) error = std::current_exception();
         }
-        const bool dry_first = m_edry[w.first] != 0, dry_last = m_edry[w.last - 1] != 0;
-        if (dry_first || dry_last) {
-            // The velocity of the fluid ends at the front: fit it over the particles only.
-            const mls::Window wu{w.first + (dry_first ? 1 : 0), w.last - (dry_last ? 1 : 0)};
-            fit_window(wu, p, i, y);
-            const auto wu_g = m_stencil.gradient(0);
-            ux = 0;
-            for (std::size_t k = 0; k < wu.size(); ++k) ux += wu_g[k] * m_eu[wu.first + k];
-        }
-        dydt[i] = y[2 * n + i];
-        dydt[n + i] = -y[n + i] * ux;
-        dydt[2 * n + i] = -g * etax;
     }
+    if (error) std::rethrow_exception(error);
     if (!m_opt.viscosity) return;
 
     // Von Neumann-Richtmyer viscous pressure between neighbouring particles that approach
@@ -229,16 +248,16 @@ void Solver::rhs(const std::vector<Real> &y, std::vector<Real> &dydt) {
     }
 }
 
-void Solver::fit_window(const mls::Window &w, std::size_t p, std::size_t i,
-                        const std::vector<Real> &y) {
-    m_off.resize(w.size());
+void Solver::fit_window(Workspace &ws, const mls::Window &w, std::size_t p, std::size_t i,
+                        const std::vector<Real> &y) const {
+    ws.off.resize(w.size());
     Real dmax = 0;
     for (std::size_t k = 0; k < w.size(); ++k) {
-        m_off[k][0] = m_ex[w.first + k] - m_ex[p];
-        dmax = std::max(dmax, std::abs(m_off[k][0]));
+        ws.off[k][0] = m_ex[w.first + k] - m_ex[p];
+        dmax = std::max(dmax, std::abs(ws.off[k][0]));
     }
     try {
-        m_fitter.fit(m_off, m_opt.radius_factor * dmax, m_stencil);
+        ws.fitter.fit(ws.off, m_opt.radius_factor * dmax, ws.stencil);
     } catch (const mls::DegenerateNeighbourhood &e) {
         throw RunError(fmt::format("shallow water: particle {} at x = {} (t = {}): {}",
                                    m_id.size() * 3 == y.size() ? m_id[i] : i + 1, y[i], m_t,
@@ -430,17 +449,18 @@ void Solver::insert_into_gaps() {
         const Real ma = 0.25 * m_m[i], mb = 0.25 * m_m[i + 1];
         const Real mid = 0.5 * (m_x[i] + m_x[i + 1]);
         const mls::Window w = mls::nearest_window(xs, i, m_opt.stencil_count);
-        m_off.resize(w.size());
+        Workspace &ws = m_work.front();
+        ws.off.resize(w.size());
         Real dmax = 0;
         for (std::size_t k = 0; k < w.size(); ++k) {
-            m_off[k][0] = xs[w.first + k] - mid;
-            dmax = std::max(dmax, std::abs(m_off[k][0]));
+            ws.off[k][0] = xs[w.first + k] - mid;
+            dmax = std::max(dmax, std::abs(ws.off[k][0]));
         }
         Real hn = 0.5 * (m_h[i] + m_h[i + 1]);
         try {
-            m_fitter.fit(m_off, m_opt.radius_factor * dmax, m_stencil);
+            ws.fitter.fit(ws.off, m_opt.radius_factor * dmax, ws.stencil);
             hn = 0;
-            const auto wv = m_stencil.value();
+            const auto wv = ws.stencil.value();
             for (std::size_t k = 0; k < w.size(); ++k) hn += wv[k] * m_h[w.first + k];
             hn = std::clamp(hn, std::min(m_h[i], m_h[i + 1]), std::max(m_h[i], m_h[i + 1]));
         } catch (const mls::DegenerateNeighbourhood &) {

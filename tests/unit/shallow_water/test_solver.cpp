@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <omp.h>
+
 #include "particula/core/error.hpp"
 #include "particula/methods/shallow_water/solver.hpp"
 
@@ -157,4 +159,23 @@ TEST(ShallowWaterSolver, RejectsBadInput) {
     EXPECT_THROW(Solver(few, p.x, p.h, p.u, p.m), InputError);
     auto tiny = uniform_particles(0, 1, 4, [](Real) { return 1.0; });
     EXPECT_THROW(Solver(o, tiny.x, tiny.h, tiny.u, tiny.m), InputError);
+}
+
+TEST(ShallowWaterSolver, ThreadsGiveIdenticalResults) {
+    auto run = [](int threads) {
+        omp_set_num_threads(threads);
+        Options o;
+        o.boundary = Boundary::periodic;
+        o.viscosity = true;
+        auto p = uniform_particles(
+            0, 1, 1200, [](Real x) { return 1 + 0.2 * std::sin(2 * std::numbers::pi * x); });
+        Solver s(o, p.x, p.h, p.u, p.m);
+        for (int k = 0; k < 5; ++k) s.advance(1e-4);
+        return std::vector<Real>(s.u());
+    };
+    const int saved = omp_get_max_threads();
+    const auto a = run(1), b = run(2);
+    omp_set_num_threads(saved);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << i;
 }

@@ -107,7 +107,16 @@ public:
 
 private:
     void build_extended(const std::vector<Real> &y); // particles plus ghosts, sorted
-    void fit_window(const mls::Window &w, std::size_t p, std::size_t i, const std::vector<Real> &y);
+    /// Work arrays of one thread's fits.
+    struct Workspace {
+        mls::Fitter<1> fitter;
+        mls::Stencil<1> stencil;
+        std::vector<Vec<1>> off;
+    };
+    /// Below this many particles the fits run on one thread.
+    static constexpr std::size_t parallel_threshold = 512;
+    void fit_window(Workspace &ws, const mls::Window &w, std::size_t p, std::size_t i,
+                    const std::vector<Real> &y) const;
     void sort_particles();
     void apply_boundaries();
     void merge_close();
@@ -125,8 +134,7 @@ private:
     std::size_t m_inserted = 0, m_merged = 0;
 
     integrators::RungeKutta<std::vector<Real>> m_rk;
-    mls::Fitter<1> m_fitter;
-    mls::Stencil<1> m_stencil;
+    std::vector<Workspace> m_work; ///< one per thread
     std::vector<Real> m_y;
 
     // Work arrays of one right-hand side evaluation, kept to avoid allocation.
@@ -136,7 +144,6 @@ private:
     std::vector<std::size_t> m_esrc; ///< particle each extended entry copies
     std::vector<std::size_t> m_epos; ///< extended index of each particle
     std::vector<char> m_edry;        ///< the dry ghost at a free end (h = 0)
-    std::vector<Vec<1>> m_off;
 };
 
 struct InitialParticles {
