@@ -21,6 +21,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "particula/core/box.hpp"
 #include "particula/core/error.hpp"
@@ -46,6 +47,9 @@ struct StepStats {
     std::size_t force_pairs = 0;
     std::size_t h_iterations = 0;
     int ghost_passes = 0;
+    double search_seconds = 0;  ///< cell-list builds (and mirror particles)
+    double density_seconds = 0; ///< h-rho solve with div v, curl v
+    double force_seconds = 0;   ///< pair loop for forces and energy rates
 };
 
 template <int D, class K, class S>
@@ -337,7 +341,7 @@ private:
                 for (int it = 0; it < m_set.h_max_iterations; ++it) {
                     if (support * h > support * gather_h) {
                         // Gather the candidates once for a range of h.
-                        gather_h = std::min(Real(1.3) * h, search_h);
+                        gather_h = std::min(Real(1.1) * h, search_h);
                         if (h > gather_h) h = gather_h;
                         cr.clear();
                         cj.clear();
@@ -351,13 +355,20 @@ private:
                                                     });
                     }
                     ++iterations;
-                    rho_s = 0;
-                    dwdh_sum = 0;
+                    // W and dW/dh share f(q): sigma f / h^D and -sigma (D f + q f') / h^(D+1).
+                    Real sf = 0, sdf = 0;
+                    const Real inv_h = 1 / h;
                     for (std::size_t k = 0; k < cr.size(); ++k) {
                         const Real mj = m_m[cj[k]];
-                        rho_s += mj * K::w(cr[k], h);
-                        dwdh_sum += mj * K::dw_dh(cr[k], h);
+                        const Real q = cr[k] * inv_h;
+                        const Real f = K::f(q);
+                        sf += mj * f;
+                        sdf += mj * (Real(D) * f + q * K::df(q));
                     }
+                    Real inv_hd = inv_h;
+                    for (int a = 1; a < D; ++a) inv_hd *= inv_h;
+                    rho_s = K::sigma() * sf * inv_hd;
+                    dwdh_sum = -K::sigma() * sdf * inv_hd * inv_h;
                     const Real rho_h = mi * std::pow(m_set.eta / h, Real(D));
                     const Real f = rho_s - rho_h;
                     const Real fp = dwdh_sum + Real(D) * rho_h / h;
@@ -427,6 +438,7 @@ private:
     void compute_forces(Real dt) {
         const Real support = K::support;
         m_stats.ghost_passes = 0;
+        m_stats.search_seconds = m_stats.density_seconds = m_stats.force_seconds = 0;
         bool has_walls = false;
         for (auto b : m_boundary) has_walls = has_walls || b == Boundary::wall;
         m_e.resize(m_n);
@@ -447,8 +459,10 @@ private:
             const std::size_t total = m_x.size();
             m_h.resize(total);
             for (std::size_t g = m_n; g < total; ++g) m_h[g] = m_h[m_source[g]];
+            const double t_search = omp_get_wtime();
             m_search.build(std::span<const Vec<D>>(m_x.data(), total), m_box,
                            support * growth * h_cell);
+            m_stats.search_seconds += omp_get_wtime() - t_search;
             if (m_sort_pending && pass == 0) {
                 m_sort_pending = false;
                 drop_ghosts();
@@ -456,7 +470,9 @@ private:
                 --pass;
                 continue;
             }
+            const double t_density = omp_get_wtime();
             compute_density(search_h);
+            m_stats.density_seconds += omp_get_wtime() - t_density;
             ++m_stats.ghost_passes;
             const Real new_max = h_max_real();
             if (new_max < search_h * Real(0.999)) break;
@@ -511,6 +527,7 @@ private:
         const Real beta = m_set.beta;
         const Real alpha_u = ideal ? m_set.alpha_u : Real(0);
         std::size_t pairs = 0;
+        const double t_force = omp_get_wtime();
         const auto n = static_cast<std::ptrdiff_t>(m_n);
         Real dt_min = std::numeric_limits<Real>::infinity();
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs) reduction(min : dt_min) if (m_n > parallel_threshold)
@@ -590,6 +607,7 @@ private:
             dt_min = std::min(dt_min, dti);
         }
         m_stats.force_pairs = pairs;
+        m_stats.force_seconds = omp_get_wtime() - t_force;
         m_dt_next = dt_min;
         drop_ghosts();
         m_h.resize(m_n);
