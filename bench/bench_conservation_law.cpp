@@ -20,7 +20,7 @@ namespace {
 
 using particula::Real;
 
-constexpr long error_max = 1L << 17;
+constexpr long error_max = 1L << 15;
 
 struct Setup {
     const char *name;
