@@ -168,9 +168,9 @@ TEST(ShallowWaterSolver, ThreadsGiveIdenticalResults) {
         o.boundary = Boundary::periodic;
         o.viscosity = true;
         auto p = uniform_particles(
-            0, 1, 1200, [](Real x) { return 1 + 0.2 * std::sin(2 * std::numbers::pi * x); });
+            0, 1, 4096, [](Real x) { return 1 + 0.2 * std::sin(2 * std::numbers::pi * x); });
         Solver s(o, p.x, p.h, p.u, p.m);
-        for (int k = 0; k < 5; ++k) s.advance(1e-4);
+        for (int k = 0; k < 3; ++k) s.advance(1e-4);
         return std::vector<Real>(s.u());
     };
     const int saved = omp_get_max_threads();

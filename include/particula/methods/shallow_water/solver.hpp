@@ -114,7 +114,7 @@ private:
         std::vector<Vec<1>> off;
     };
     /// Below this many particles the fits run on one thread.
-    static constexpr std::size_t parallel_threshold = 512;
+    static constexpr std::size_t parallel_threshold = 2048;
     void fit_window(Workspace &ws, const mls::Window &w, std::size_t p, std::size_t i,
                     const std::vector<Real> &y) const;
     void sort_particles();
