@@ -1,0 +1,100 @@
+// The SPH factory: case keys to a running simulation, snapshot layout, errors and totals, and
+// clear errors for bad input.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "particula/io/config.hpp"
+#include "particula/methods/sph/factory.hpp"
+
+using namespace particula;
+
+namespace {
+
+const char *sod_text = R"(
+method = "sph"
+[domain]
+dimension = 1
+[initial]
+kind = "riemann"
+left = { rho = 1.0, v = 0.0, p = 1.0 }
+right = { rho = 0.125, v = 0.0, p = 0.1 }
+[particles]
+count = 64
+[time]
+end = 0.05
+)";
+
+std::unique_ptr<Simulation> make(const std::string &text, std::vector<std::string> set = {}) {
+    auto cfg = io::Config::from_string(text, "test.toml", set);
+    return sph::make_sph(cfg);
+}
+
+bool has_field(const Snapshot &s, const std::string &h5, const std::string &csv) {
+    return std::any_of(s.fields.begin(), s.fields.end(), [&](const FieldColumn &f) {
+        return f.hdf5_name == h5 && f.csv_name == csv && f.values.size() == s.size();
+    });
+}
+
+} // namespace
+
+TEST(SphFactory, SodFromCaseKeys) {
+    auto sim = make(sod_text);
+    EXPECT_EQ(sim->dimension(), 1);
+    EXPECT_EQ(sim->particle_count(), 64u + 8u); // equal masses: 8x wider spacing on the right
+    while (sim->time() < 0.05) sim->step(0.05);
+    EXPECT_DOUBLE_EQ(sim->time(), 0.05);
+    const Snapshot s = sim->snapshot();
+    for (auto [h5, csv] : {std::pair{"Masses", "m"},
+                           {"Densities", "rho"},
+                           {"InternalEnergies", "e"},
+                           {"Pressures", "p"},
+                           {"SmoothingLengths", "h"}})
+        EXPECT_TRUE(has_field(s, h5, csv)) << h5;
+    ASSERT_EQ(s.curves.size(), 1u);
+    EXPECT_EQ(s.curves[0].name, "exact");
+    EXPECT_EQ(s.curves[0].table.names, (std::vector<std::string>{"x", "rho", "vx", "p", "e"}));
+    const auto errs = sim->errors();
+    ASSERT_EQ(errs.size(), 4u);
+    for (const auto &f : errs) {
+        ASSERT_TRUE(std::isfinite(f.l1)) << f.field;
+        EXPECT_LE(f.l1, f.l2 + 1e-15);
+        EXPECT_LE(f.l2, f.linf + 1e-15);
+    }
+    const auto totals = sim->totals();
+    EXPECT_EQ(totals[0].first, "mass");
+    EXPECT_NEAR(totals[0].second, 0.5 * 1.0 + 0.5 * 0.125, 1e-12);
+}
+
+TEST(SphFactory, EveryCaseKindBuilds) {
+    const char *sedov = R"(
+[domain]
+dimension = 2
+[initial]
+kind = "sedov"
+[particles]
+count = 16
+)";
+    EXPECT_EQ(make(sedov)->dimension(), 2);
+    for (const char *kind : {"noh", "gresho", "kelvin_helmholtz"}) {
+        const std::string text = std::string("[domain]\ndimension = 2\n[initial]\nkind = \"") +
+                                 kind + "\"\n[particles]\ncount = 16\n";
+        auto sim = make(text);
+        EXPECT_GT(sim->particle_count(), 200u) << kind;
+        sim->step(1.0);
+        EXPECT_GT(sim->time(), 0) << kind;
+    }
+    auto tube =
+        make(sod_text, {"domain.dimension=3", "particles.lattice=\"bcc\"", "particles.count=16"});
+    EXPECT_EQ(tube->dimension(), 3);
+}
+
+TEST(SphFactory, BadInputIsAnInputError) {
+    for (const char *set :
+         {"eos.gamma=1.0", "sph.kernel=\"gaussian\"", "sph.scheme=\"sphenix\"",
+          "initial.left.rho=-1.0", "initial.right.p=-0.5", "initial.x0=3.0",
+          "sph.viscosity.switch=\"magic\"", "domain.dimension=4", "initial.kind=\"gresho\""})
+        EXPECT_THROW(make(sod_text, {set}), InputError) << set;
+}
