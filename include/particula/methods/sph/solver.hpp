@@ -294,12 +294,12 @@ private:
         if (m_e_half.size() == m_n) apply(m_e_half);
     }
 
-    /// Twice the median smoothing length of the real particles (capped by the largest).
-    Real typical_h() const {
+    /// The median smoothing length of the real particles.
+    Real median_h() const {
         std::vector<Real> hs(m_h.begin(), m_h.begin() + std::ptrdiff_t(m_n));
         auto mid = hs.begin() + std::ptrdiff_t(m_n / 2);
         std::nth_element(hs.begin(), mid, hs.end());
-        return std::min(2 * *mid, h_max_real());
+        return *mid;
     }
 
     Real h_max_real() const {
@@ -447,7 +447,7 @@ private:
         // Cells sized for the bulk of the particles; the few with a much larger h (the hot
         // bubble of a blast) query more cells, and are found by the others through a second
         // grid, so that they do not inflate every particle's search.
-        const Real h_cell = typical_h();
+        const Real h_cell = median_h();
         // The h solve may grow h by this much before the neighbour structures are rebuilt.
         Real growth = Real(1.5);
         for (int pass = 0;; ++pass) {
@@ -461,7 +461,7 @@ private:
             for (std::size_t g = m_n; g < total; ++g) m_h[g] = m_h[m_source[g]];
             const double t_search = omp_get_wtime();
             m_search.build(std::span<const Vec<D>>(m_x.data(), total), m_box,
-                           support * growth * h_cell);
+                           support * Real(1.1) * h_cell);
             m_stats.search_seconds += omp_get_wtime() - t_search;
             if (m_sort_pending && pass == 0) {
                 m_sort_pending = false;
@@ -509,7 +509,7 @@ private:
         Real hmax_all = 0;
         for (std::size_t i = 0; i < total; ++i) hmax_all = std::max(hmax_all, m_h[i]);
         // Particles with h above h_big are also put in a coarse grid of their own.
-        const Real h_big = std::min(hmax_all, Real(1.01) * std::max(typical_h(), h_cell));
+        const Real h_big = std::min(hmax_all, Real(1.1) * median_h());
         m_big_index.clear();
         m_x_big.clear();
         for (std::size_t j = 0; j < total; ++j)
