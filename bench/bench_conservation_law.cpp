@@ -1,9 +1,9 @@
 // Whole-run benchmark of the scalar conservation-law methods on burgers_sine (to t = 2) and
 // quartic (to t = 10): the particle method with both shock treatments against the
-// finite-volume reference, N = 125 ... 1e6 (finite volumes to 16000 cells).  Each run is one iteration; the counters give the
-// L1 error at the final time (computed outside the timed region; not computed above
-// PARTICULA_BENCH_ERROR_MAX particles, where the exact-solution quadrature costs more than the
-// run), the particle count and the steps.  bench/plot_conservation_law.py turns
+// finite-volume reference, N = 125 ... 1e6 (finite volumes to 16000 cells).  Each run is one
+// iteration; the counters give the L1 error at the final time (computed outside the timed region;
+// not computed above PARTICULA_BENCH_ERROR_MAX particles, where the exact-solution quadrature costs
+// more than the run), the particle count and the steps.  bench/plot_conservation_law.py turns
 //   bench_conservation_law --benchmark_format=json > cl.json
 // into the time-against-error picture and the time each method needs for a given error.
 #include <benchmark/benchmark.h>
