@@ -102,11 +102,15 @@ def run_pysph(scheme, t_end, threads):
     except ImportError:
         return None
     out = tempfile.mkdtemp(prefix="pysph_sod_")
-    cmd = [sys.executable, "-m", "pysph.examples.gas_dynamics.sod_shocktube", "--scheme", scheme,
-           "--tf", str(t_end), "-d", out, "--disable-output"]
+    base = [sys.executable, "-m", "pysph.examples.gas_dynamics.sod_shocktube", "--scheme", scheme,
+            "--pfreq", "1000000000"]
     if threads > 1:
-        cmd.insert(3, "--openmp")
+        base.append("--openmp")
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    # PySPH generates and compiles its loops on first use: do that outside the timing.
+    subprocess.run(base + ["--tf", "0.0002", "-d", out + "_warm"], env=env,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    cmd = base + ["--tf", str(t_end), "-d", out]
     t0 = time.perf_counter()
     res = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     wall = time.perf_counter() - t0
