@@ -62,7 +62,7 @@ def read_h5(path):
         cols = {}
         pos = part["Coordinates"][...]
         for a, name in enumerate("xyz"[:dim]):
-            cols[name] = pos[:, a]
+            cols[name] = pos[:, a] + lo[a]  # stored relative to BoxOrigin
         if "Velocities" in part:
             vel = part["Velocities"][...]
             for a, name in enumerate("xyz"[:dim]):

@@ -55,22 +55,39 @@ Handle group(hid_t parent, const char *name, const std::string &file) {
                   fmt::format("{}: cannot create group {}", file, name));
 }
 
-template <class T> hid_t native_type();
-template <> hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
-template <> hid_t native_type<float>() { return H5T_NATIVE_FLOAT; }
-template <> hid_t native_type<std::int64_t>() { return H5T_NATIVE_INT64; }
-template <> hid_t native_type<std::uint64_t>() { return H5T_NATIVE_UINT64; }
-template <> hid_t native_type<int>() { return H5T_NATIVE_INT; }
+template <class T>
+hid_t native_type();
+template <>
+hid_t native_type<double>() {
+    return H5T_NATIVE_DOUBLE;
+}
+template <>
+hid_t native_type<float>() {
+    return H5T_NATIVE_FLOAT;
+}
+template <>
+hid_t native_type<std::int64_t>() {
+    return H5T_NATIVE_INT64;
+}
+template <>
+hid_t native_type<std::uint64_t>() {
+    return H5T_NATIVE_UINT64;
+}
+template <>
+hid_t native_type<int>() {
+    return H5T_NATIVE_INT;
+}
 
 template <class T>
 void attr_array(hid_t obj, const char *name, const T *values, hsize_t n, const std::string &file) {
     Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose, file + ": dataspace");
-    Handle attr(H5Acreate2(obj, name, native_type<T>(), space, H5P_DEFAULT, H5P_DEFAULT),
-                H5Aclose, fmt::format("{}: cannot create attribute {}", file, name));
+    Handle attr(H5Acreate2(obj, name, native_type<T>(), space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                fmt::format("{}: cannot create attribute {}", file, name));
     check(H5Awrite(attr, native_type<T>(), values), file + ": cannot write attribute " + name);
 }
 
-template <class T> void attr1(hid_t obj, const char *name, T value, const std::string &file) {
+template <class T>
+void attr1(hid_t obj, const char *name, T value, const std::string &file) {
     attr_array(obj, name, &value, 1, file);
 }
 
@@ -89,10 +106,14 @@ void attr_string(hid_t obj, const char *name, const std::string &value, const st
 /// SWIFT unit exponents (mass, length, time) of the fields we know.
 std::array<float, 3> unit_exponents(const std::string &name) {
     static const std::map<std::string, std::array<float, 3>> table = {
-        {"Coordinates", {0, 1, 0}},      {"Velocities", {0, 1, -1}},
-        {"Masses", {1, 0, 0}},           {"Densities", {1, -3, 0}},
-        {"InternalEnergies", {0, 2, -2}}, {"Pressures", {1, -1, -2}},
-        {"SmoothingLengths", {0, 1, 0}}, {"Heights", {0, 1, 0}},
+        {"Coordinates", {0, 1, 0}},
+        {"Velocities", {0, 1, -1}},
+        {"Masses", {1, 0, 0}},
+        {"Densities", {1, -3, 0}},
+        {"InternalEnergies", {0, 2, -2}},
+        {"Pressures", {1, -1, -2}},
+        {"SmoothingLengths", {0, 1, 0}},
+        {"Heights", {0, 1, 0}},
     };
     auto it = table.find(name);
     return it == table.end() ? std::array<float, 3>{0, 0, 0} : it->second;
@@ -100,8 +121,7 @@ std::array<float, 3> unit_exponents(const std::string &name) {
 
 template <class T>
 void dataset(hid_t grp, const std::string &name, const T *data, hsize_t rows, hsize_t cols,
-             const std::string &description, const std::string &csv_name,
-             const std::string &file) {
+             const std::string &description, const std::string &csv_name, const std::string &file) {
     const int rank = cols > 1 ? 2 : 1;
     const hsize_t dims[2] = {rows, cols};
     Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose, file + ": dataspace");
@@ -111,9 +131,9 @@ void dataset(hid_t grp, const std::string &name, const T *data, hsize_t rows, hs
         check(H5Pset_chunk(plist, rank, chunk), file + ": chunking");
         check(H5Pset_fletcher32(plist), file + ": checksum filter");
     }
-    Handle ds(H5Dcreate2(grp, name.c_str(), native_type<T>(), space, H5P_DEFAULT, plist,
-                         H5P_DEFAULT),
-              H5Dclose, fmt::format("{}: cannot create dataset {}", file, name));
+    Handle ds(
+        H5Dcreate2(grp, name.c_str(), native_type<T>(), space, H5P_DEFAULT, plist, H5P_DEFAULT),
+        H5Dclose, fmt::format("{}: cannot create dataset {}", file, name));
     if (rows > 0)
         check(H5Dwrite(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
               fmt::format("{}: cannot write dataset {}", file, name));
@@ -130,9 +150,9 @@ void dataset(hid_t grp, const std::string &name, const T *data, hsize_t rows, hs
 }
 
 void units(hid_t grp, const std::string &file) {
-    for (const char *name : {"Unit mass in cgs (U_M)", "Unit length in cgs (U_L)",
-                             "Unit time in cgs (U_t)", "Unit current in cgs (U_I)",
-                             "Unit temperature in cgs (U_T)"})
+    for (const char *name :
+         {"Unit mass in cgs (U_M)", "Unit length in cgs (U_L)", "Unit time in cgs (U_t)",
+          "Unit current in cgs (U_I)", "Unit temperature in cgs (U_T)"})
         attr1(grp, name, 1.0, file);
 }
 
@@ -216,8 +236,13 @@ void write_file(const std::filesystem::path &path, const std::string &file, cons
     }
     {
         Handle part = group(h5, "PartType0", file);
-        dataset(part, "Coordinates", s.coordinates.empty() ? nullptr : s.coordinates[0].data(), n,
-                3, "Co-moving positions of the particles", "", file);
+        // SWIFT's box is [0, BoxSize): positions are stored relative to Header/BoxOrigin, which
+        // yt and swiftsimio then place correctly; read_snapshot_hdf5 adds the origin back.
+        std::vector<std::array<Real, 3>> shifted(s.coordinates);
+        for (auto &c : shifted)
+            for (std::size_t a = 0; a < 3; ++a) c[a] -= s.box_lo[a];
+        dataset(part, "Coordinates", shifted.empty() ? nullptr : shifted[0].data(), n, 3,
+                "Positions of the particles relative to Header/BoxOrigin", "", file);
         if (!s.velocities.empty())
             dataset(part, "Velocities", s.velocities[0].data(), n, 3, "Velocities of the particles",
                     "", file);
@@ -252,14 +277,16 @@ std::string read_string_attr(hid_t obj, const char *name) {
     return value;
 }
 
-template <class T> std::vector<T> read_attr_array(hid_t obj, const char *name, const std::string &file) {
+template <class T>
+std::vector<T> read_attr_array(hid_t obj, const char *name, const std::string &file) {
     if (H5Aexists(obj, name) <= 0)
         throw IoError(fmt::format("{}: attribute {} is missing", file, name));
     Handle attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, file + ": attribute");
     Handle space(H5Aget_space(attr), H5Sclose, file + ": dataspace");
     const hssize_t n = H5Sget_simple_extent_npoints(space);
     std::vector<T> out(static_cast<std::size_t>(std::max<hssize_t>(n, 0)));
-    check(H5Aread(attr, native_type<T>(), out.data()), fmt::format("{}: cannot read {}", file, name));
+    check(H5Aread(attr, native_type<T>(), out.data()),
+          fmt::format("{}: cannot read {}", file, name));
     return out;
 }
 
@@ -268,9 +295,8 @@ template <class T> std::vector<T> read_attr_array(hid_t obj, const char *name, c
 void write_snapshot_hdf5(const std::filesystem::path &file, const Snapshot &s,
                          const SnapshotInfo &info) {
     QuietErrors quiet;
-    write_atomically(file, [&](const std::filesystem::path &tmp) {
-        write_file(tmp, file.string(), s, info);
-    });
+    write_atomically(
+        file, [&](const std::filesystem::path &tmp) { write_file(tmp, file.string(), s, info); });
 }
 
 Snapshot read_snapshot_hdf5(const std::filesystem::path &path) {
@@ -310,11 +336,14 @@ Snapshot read_snapshot_hdf5(const std::filesystem::path &path) {
                   file + ": PartType0/Coordinates is missing");
     Handle cspace(H5Dget_space(coords), H5Sclose, file + ": dataspace");
     hsize_t dims[2] = {0, 0};
-    if (H5Sget_simple_extent_ndims(cspace) != 2) throw IoError(file + ": Coordinates must be N x 3");
+    if (H5Sget_simple_extent_ndims(cspace) != 2)
+        throw IoError(file + ": Coordinates must be N x 3");
     H5Sget_simple_extent_dims(cspace, dims, nullptr);
     const hsize_t n = dims[0];
     s.coordinates.resize(n);
     read_dataset("Coordinates", H5T_NATIVE_DOUBLE, s.coordinates.data(), n * 3);
+    for (auto &c : s.coordinates)
+        for (std::size_t a = 0; a < 3; ++a) c[a] += s.box_lo[a];
     s.ids.resize(n);
     read_dataset("ParticleIDs", H5T_NATIVE_UINT64, s.ids.data(), n);
     for (hsize_t i = 0; i < count; ++i) {

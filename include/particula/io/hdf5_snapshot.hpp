@@ -2,7 +2,9 @@
 // HDF5 snapshots in the SWIFT layout (DESIGN §3), readable by h5py, yt (SWIFT frontend) and
 // swiftsimio: /Header, /Units, /RuntimePars, /Policy, /Parameters, /HydroScheme,
 // /SubgridScheme, /Cosmology, /Code and /PartType0 with Coordinates (N x 3), Velocities,
-// ParticleIDs and one dataset per scalar field, each with Fletcher-32 checksums.
+// ParticleIDs and one dataset per scalar field, each with Fletcher-32 checksums.  As in SWIFT the
+// box is [0, BoxSize): Coordinates are stored relative to the attribute Header/BoxOrigin (the
+// lower corner of the case's domain), so that yt places the particles in its domain.
 #include <filesystem>
 #include <string>
 

@@ -1,5 +1,6 @@
 #include "particula/io/hdf5_snapshot.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -42,7 +43,12 @@ TEST(Hdf5Snapshot, RoundTripThroughTheHdf5Library) {
     EXPECT_EQ(r.dimension, 3);
     EXPECT_EQ(r.box_size, s.box_size);
     EXPECT_EQ(r.box_lo, s.box_lo);
-    EXPECT_EQ(r.coordinates, s.coordinates);
+    // Stored relative to the box origin: back to within one rounding of the origin's size.
+    ASSERT_EQ(r.coordinates.size(), s.coordinates.size());
+    for (std::size_t i = 0; i < s.size(); ++i)
+        for (std::size_t a = 0; a < 3; ++a)
+            ASSERT_NEAR(r.coordinates[i][a], s.coordinates[i][a],
+                        4e-16 * (1 + std::abs(s.coordinates[i][a])));
     EXPECT_EQ(r.velocities, s.velocities);
     EXPECT_EQ(r.ids, s.ids);
     ASSERT_EQ(r.fields.size(), 2u);
@@ -62,9 +68,9 @@ TEST(Hdf5Snapshot, SwiftLayoutThatYtAndSwiftsimioRead) {
     for (const char *g : {"/Header", "/Units", "/RuntimePars", "/Policy", "/Parameters",
                           "/HydroScheme", "/SubgridScheme", "/Cosmology", "/Code", "/PartType0"})
         EXPECT_GT(H5Lexists(f, g, H5P_DEFAULT), 0) << g;
-    for (const char *d : {"/PartType0/Coordinates", "/PartType0/Velocities",
-                          "/PartType0/ParticleIDs", "/PartType0/Densities",
-                          "/PartType0/SmoothingLength", "/PartType0/Density"})
+    for (const char *d :
+         {"/PartType0/Coordinates", "/PartType0/Velocities", "/PartType0/ParticleIDs",
+          "/PartType0/Densities", "/PartType0/SmoothingLength", "/PartType0/Density"})
         EXPECT_GT(H5Lexists(f, d, H5P_DEFAULT), 0) << d;
     hid_t header = H5Gopen2(f, "/Header", H5P_DEFAULT);
     for (const char *a : {"Code", "BoxSize", "Dimension", "Time", "NumPart_ThisFile",
