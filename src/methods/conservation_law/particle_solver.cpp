@@ -69,13 +69,62 @@ ParticleSolver::ParticleSolver(SolverSettings settings, const std::vector<Real> 
         umin = std::min(umin, s.right_value);
         umax = std::max(umax, s.right_value);
     }
-    const flux::Curvature c = s.flux.curvature(umin, umax);
-    if (c == flux::Curvature::mixed)
-        throw InputError(fmt::format(
-            "conservation law: flux '{}' changes convexity on the data range [{}, {}]; the "
-            "particle method needs f convex or concave there (inflection particles are not "
-            "implemented)",
-            s.flux.name(), umin, umax));
+    flux::Curvature c = s.flux.curvature(umin, umax);
+    if (c == flux::Curvature::mixed) {
+        const std::vector<Real> infl = s.flux.inflections(umin, umax);
+        if (infl.size() != 1)
+            throw InputError(fmt::format(
+                "conservation law: flux '{}' has {} inflection points on the data range [{}, "
+                "{}]; the particle method handles one (inflection particles, Sect. 6 of "
+                "Farjoun-Seibold); narrow the data range",
+                s.flux.name(), infl.size(), umin, umax));
+        m_ustar = infl.front();
+        if (!(s.flux.d3f(m_ustar) < 0))
+            throw InputError(fmt::format(
+                "conservation law: flux '{}' has an inflection point at u = {} where f' has a "
+                "minimum (f''' >= 0); inflection particles are implemented for a maximum of f' "
+                "(f''' < 0, as Buckley-Leverett)",
+                s.flux.name(), m_ustar));
+        if (s.shocks != ShockTreatment::merge)
+            throw InputError("conservation law: a flux with an inflection point on the data "
+                             "range needs shocks = \"merge\"");
+        if (s.source)
+            throw InputError("conservation law: inflection particles are implemented without "
+                             "source terms");
+        auto opposite = [this](Real v, Real w) { return (v - m_ustar) * (w - m_ustar) < 0; };
+        if ((s.left == Boundary::inflow && opposite(s.left_value, us.front())) ||
+            (s.right == Boundary::inflow && opposite(s.right_value, us.back())))
+            throw InputError("conservation law: an inflow value and the data next to it lie on "
+                             "different sides of the inflection point of the flux");
+        m_has_inflection = true;
+        // Sect. 6: a particle at u* between any two neighbours on different sides of u*, at the
+        // crossing of the piecewise linear data (at the jump itself for a jump).
+        std::vector<Real> xi, ui;
+        auto side = [this](Real v) { return v > m_ustar ? 1 : (v < m_ustar ? -1 : 0); };
+        const std::size_t n = xs.size();
+        for (std::size_t k = 0; k < n; ++k) {
+            xi.push_back(xs[k]);
+            ui.push_back(us[k]);
+            const bool last = k + 1 == n;
+            if (last && !periodic()) break;
+            const Real x2 = last ? xs[0] + period() : xs[k + 1];
+            const Real u2 = last ? us[0] : us[k + 1];
+            if (side(us[k]) * side(u2) < 0) {
+                const Real w = (m_ustar - us[k]) / (u2 - us[k]);
+                const Real xc = xs[k] + w * (x2 - xs[k]);
+                if (last && xc >= s.hi) {
+                    xi.insert(xi.begin(), xc - period());
+                    ui.insert(ui.begin(), m_ustar);
+                } else {
+                    xi.push_back(xc);
+                    ui.push_back(m_ustar);
+                }
+            }
+        }
+        xs = std::move(xi);
+        us = std::move(ui);
+        c = s.flux.d2f(umin) > 0 ? flux::Curvature::convex : flux::Curvature::concave;
+    }
     if (c == flux::Curvature::linear)
         throw InputError(fmt::format("conservation law: flux '{}' is linear on [{}, {}]",
                                      s.flux.name(), umin, umax));
@@ -417,6 +466,14 @@ Real ParticleSolver::solve_merge(Real xp, Real up, bool with_p, Real xm, Real xq
 void ParticleSolver::merge(std::size_t i) {
     if (m_count <= (periodic() ? 4u : 2u)) return;
     const flux::Flux &f = m_settings.flux;
+    if (m_has_inflection && (is_inflection(i) || is_inflection(m_next[i]))) {
+        if (!is_inflection(i))
+            throw RunError(fmt::format("conservation law: at t = {} an inflection particle was "
+                                       "overtaken, impossible for f''' < 0 at u*",
+                                       m_t));
+        inflection_merge(i);
+        return;
+    }
     {
         const std::size_t j = m_next[i];
         const bool with_p = has_prev(i);
@@ -446,6 +503,70 @@ void ParticleSolver::merge(std::size_t i) {
         if (i == m_head || i == m_tail) schedule_inflow();
         return;
     }
+}
+
+void ParticleSolver::inflection_merge(std::size_t I) {
+    // Sect. 6, Theorem 29, mirrored for f'''(u*) < 0: the inflection particle I is the fastest
+    // and runs into K = next(I).  Neighbours p2 < a < I = K < n1 (a and p2 on the side of u*
+    // opposite to K).  In order: (1) remove K and move I left until the area over [a, n1] is
+    // kept, if I stays right of a; (2) remove K and move a and I together left (a jump a | I,
+    // a rarefaction since I is faster), if they stay right of p2; (3) remove a, put I on p2
+    // (again a rarefaction jump) and change u_K so that the area over [p2, n1] is kept.
+    const flux::Flux &f = m_settings.flux;
+    const std::size_t K = m_next[I];
+    if (!has_prev(I) || !has_next(K) || !has_prev(m_prev[I]))
+        throw RunError(fmt::format("conservation law: at t = {} the inflection particle reached "
+                                   "the end of the chain; widen the domain",
+                                   m_t));
+    const std::size_t a = m_prev[I], n1 = m_next[K], p2 = m_prev[a];
+    const Real xI = pos(I), xK = pos_next(I);
+    const Real offK = pos(K) - xK;
+    const Real xn1 = pos_next(K) - offK;
+    const Real xa = pos_prev(I);
+    const Real offa = pos(a) - xa;
+    const Real xp2 = pos_prev(a) - offa;
+    const Real us = m_ustar, ua = m_u[a], uK = m_u[K], un1 = m_u[n1], up2 = m_u[p2];
+    const Real A1 = f.average(ua, us), A2 = f.average(us, un1), B1 = f.average(up2, ua);
+    const Real area_an1 =
+        (xI - xa) * A1 + (xK - xI) * f.average(us, uK) + (xn1 - xK) * f.average(uK, un1);
+    auto finish = [&](int which) {
+        m_shock[I] = 1;
+        ++m_counters.merges;
+        ++m_counters.inflection_merges[which];
+        const std::size_t p = m_prev[I];
+        if (has_prev(p)) schedule_pair(m_prev[p]);
+        schedule_pair(p);
+        schedule_pair(I);
+        if (has_next(I)) schedule_pair(m_next[I]);
+    };
+    // (1) area (y - xa) A1 + (xn1 - y) A2 over [a, n1], linear in y.
+    if (A1 != A2) {
+        const Real y = (area_an1 + xa * A1 - xn1 * A2) / (A1 - A2);
+        if (y >= xa && y <= xn1) {
+            erase(K);
+            set_state(I, y, us);
+            finish(0);
+            return;
+        }
+    }
+    // (2) area (y - xp2) B1 + (xn1 - y) A2 over [p2, n1].
+    const Real area_p2n1 = area_an1 + (xa - xp2) * B1;
+    if (B1 != A2) {
+        const Real y = (area_p2n1 + xp2 * B1 - xn1 * A2) / (B1 - A2);
+        if (y >= xp2 && y <= xa) {
+            erase(K);
+            set_state(a, y + offa, ua);
+            set_state(I, y, us);
+            finish(1);
+            return;
+        }
+    }
+    // (3) area (xK - xp2) a(u*, v) + (xn1 - xK) a(v, un1) over [p2, n1], monotone in v.
+    const Real v = solve_merge(xp2, us, true, xK, xn1, un1, true, area_p2n1, uK, us);
+    erase(a);
+    set_state(I, xp2, us);
+    set_state(K, xK + offK, v);
+    finish(2);
 }
 
 void ParticleSolver::prune_ends() {

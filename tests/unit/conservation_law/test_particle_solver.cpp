@@ -110,32 +110,91 @@ shocks = "{}"
     }
 }
 
+namespace {
+Real variation(const std::vector<Node> &nodes) {
+    Real s = 0;
+    for (std::size_t k = 0; k + 1 < nodes.size(); ++k) s += std::abs(nodes[k + 1].u - nodes[k].u);
+    return s;
+}
+} // namespace
+
+// Sect. 3 of the paper: the method is TVD.  merge: the chain itself; track: the chain keeps its
+// values (overtaken particles are hidden), so the single-valued reconstruction is checked.
 TEST(ParticleSolver, TotalVariationNeverIncreases) {
-    std::vector<Real> x, u;
-    const int n = 100;
-    for (int k = 0; k < n; ++k) {
-        x.push_back(Real(k) / n);
-        u.push_back(0.5 + 0.4 * std::sin(2 * M_PI * x.back()) +
-                    0.2 * std::cos(6 * M_PI * x.back()));
+    for (const ShockTreatment shocks : {ShockTreatment::merge, ShockTreatment::track}) {
+        std::vector<Real> x, u;
+        const int n = 100;
+        for (int k = 0; k < n; ++k) {
+            x.push_back(Real(k) / n);
+            u.push_back(0.5 + 0.4 * std::sin(2 * M_PI * x.back()) +
+                        0.2 * std::cos(6 * M_PI * x.back()));
+        }
+        SolverSettings s;
+        s.flux = particula::flux::Flux::quartic();
+        s.lo = 0;
+        s.hi = 1;
+        s.d_max = 4.0 / 3.0 / n;
+        s.shocks = shocks;
+        ParticleSolver solver(s, x, u);
+        auto tv_now = [&] {
+            return shocks == ShockTreatment::merge ? solver.total_variation()
+                                                   : variation(solver.reconstruction());
+        };
+        Real tv = tv_now();
+        ASSERT_TRUE(std::isfinite(tv));
+        std::size_t steps = 0;
+        while (solver.time() < 20) {
+            solver.advance(20);
+            ++steps;
+            const Real now = tv_now();
+            ASSERT_TRUE(std::isfinite(now));
+            // Round-off only: the reconstruction's shock points come from bisection.
+            ASSERT_LE(now, tv * (1 + 1e-13)) << "t=" << solver.time() << " event " << steps;
+            tv = now;
+        }
+        if (shocks == ShockTreatment::merge) {
+            EXPECT_GT(solver.counters().merges, 20u);
+        } else {
+            EXPECT_LT(tv, 0.9 * (0.8 + 0.4 + 2 * 0.2)); // shocks have formed and interacted
+        }
     }
-    SolverSettings s;
-    s.flux = particula::flux::Flux::quartic();
-    s.lo = 0;
-    s.hi = 1;
-    s.d_max = 4.0 / 3.0 / n;
-    ParticleSolver solver(s, x, u);
-    Real tv = solver.total_variation();
-    while (solver.time() < 20) {
-        solver.advance(20);
-        const Real now = solver.total_variation();
-        ASSERT_LE(now, tv * (1 + 1e-14)) << "t=" << solver.time();
-        tv = now;
+}
+
+// Sect. 6: Buckley-Leverett u = 1 | 0 crosses the inflection point; inflection particles and
+// the special merge keep the area to round-off, the total variation non-increasing at every
+// event, and the error against the convex-hull solution converges.
+TEST(ParticleSolver, BuckleyLeverettInflectionParticles) {
+    std::vector<Real> l1;
+    for (int n : {100, 200, 400}) {
+        auto sim = make(riemann_case("buckley_leverett", 1.0, 0.0, "merge", n));
+        auto *cl = dynamic_cast<ConservationLawSimulation *>(sim.get());
+        ASSERT_NE(cl, nullptr);
+        const Real a0 = cl->solver().conserved_area();
+        Real tv = cl->solver().total_variation();
+        while (sim->time() < 0.5) {
+            sim->step(0.5);
+            const Real a = cl->solver().conserved_area();
+            const Real now = cl->solver().total_variation();
+            ASSERT_TRUE(std::isfinite(a) && std::isfinite(now));
+            ASSERT_NEAR(a, a0, 1e-13 * std::abs(a0)) << "t=" << sim->time();
+            ASSERT_LE(now, tv * (1 + 1e-14)) << "t=" << sim->time();
+            tv = now;
+        }
+        const auto &c = cl->solver().counters();
+        EXPECT_GT(c.inflection_merges[0] + c.inflection_merges[1] + c.inflection_merges[2], 5u);
+        const auto e = sim->errors();
+        ASSERT_TRUE(std::isfinite(e[0].l1));
+        l1.push_back(e[0].l1);
     }
-    EXPECT_GT(solver.counters().merges, 20u);
+    // The shock is located to O(h): first order at least (measured about 1).
+    for (std::size_t k = 1; k < l1.size(); ++k)
+        EXPECT_GT(std::log2(l1[k - 1] / l1[k]), 0.8) << l1[k - 1] << " " << l1[k];
 }
 
 TEST(ParticleSolver, BadInputIsRejected) {
-    EXPECT_THROW(make(riemann_case("buckley_leverett", 1.0, 0.0, "merge")), particula::InputError);
+    // Inflection particles need the merge treatment; two inflection points are not handled.
+    EXPECT_THROW(make(riemann_case("buckley_leverett", 1.0, 0.0, "track")), particula::InputError);
+    EXPECT_THROW(make(riemann_case("u^4/4 - u^2/2", 1.0, -1.0, "merge")), particula::InputError);
     EXPECT_THROW(make(R"toml(
 [domain]
 xmin = 0

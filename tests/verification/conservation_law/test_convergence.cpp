@@ -81,9 +81,12 @@ TEST(ConservationLawVerification, BurgersSineSecondOrderAfterBreaking) {
 // Every case without a source: the conserved area (periodic: the mass; bounded: the mass
 // corrected by what crossed the boundaries) stays within 1e-13 relative at every step.
 TEST(ConservationLawVerification, AreaConservedInEveryCase) {
-    for (const std::string name : {"burgers_shock", "burgers_rarefaction", "burgers_transonic",
-                                   "burgers_sine", "traffic_redlight", "quartic"}) {
+    for (const std::string name :
+         {"burgers_shock", "burgers_rarefaction", "burgers_transonic", "burgers_sine",
+          "traffic_redlight", "quartic", "buckley_leverett"}) {
         for (const std::string shocks : {"merge", "track"}) {
+            // Inflection particles (Sect. 6) exist for the merge treatment only.
+            if (name == "buckley_leverett" && shocks == "track") continue;
             auto sim = make(name, {"conservation_law.shocks=\"" + shocks + "\""});
             auto conserved = [&] { return sim->totals()[sim->totals().size() > 2 ? 1 : 0].second; };
             const Real a0 = conserved();

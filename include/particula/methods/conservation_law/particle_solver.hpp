@@ -18,6 +18,11 @@
 //    right states of the neighbouring interpolants, moves with the Rankine-Hugoniot speed, hides
 //    (absorbs) the particles it overtakes, and shocks that meet become one.  Convex or concave
 //    flux only.
+// A flux with one inflection point u* on the data range (Buckley-Leverett; Sect. 6 of the
+// paper) is handled by inflection particles: a particle carrying u* sits between any two
+// neighbours on different sides of u*, so f is convex or concave on every interval.  A
+// collision of an inflection particle is resolved by the special merge of Sect. 6 (Theorem 29),
+// implemented for f'''(u*) < 0, where the inflection particle is the fastest (merge only).
 // Both conserve the total (signed) area to round-off.
 #include <cstddef>
 #include <cstdint>
@@ -63,7 +68,8 @@ struct SolverCounters {
     std::size_t merges = 0;
     std::size_t insertions = 0;
     std::size_t removals = 0;
-    std::size_t out_of_range = 0; ///< merged values outside [u2, u3] (Lemma 3)
+    std::size_t out_of_range = 0;                 ///< merged values outside [u2, u3] (Lemma 3)
+    std::size_t inflection_merges[3] = {0, 0, 0}; ///< special merges by case 1, 2, 3 (Sect. 6)
 };
 
 class ParticleSolver {
@@ -145,6 +151,8 @@ private:
     Real source_step(Real t_stop);
     void process(const Event &e);
     void merge(std::size_t i);
+    void inflection_merge(std::size_t i); ///< i carries u* and collides with next(i)
+    bool is_inflection(std::size_t i) const { return m_has_inflection && m_u[i] == m_ustar; }
     void split(std::size_t i); ///< insert a particle in the middle of the gap after i
     void prune_ends();
     Real solve_merge(Real xp, Real up, bool with_p, Real xm, Real xq, Real uq, bool with_q,
@@ -169,6 +177,8 @@ private:
     ParticleId m_next_id = 1;
     Real m_removed_area = 0, m_added_area = 0, m_end_flux = 0;
     bool m_convex = true;
+    bool m_has_inflection = false;
+    Real m_ustar = 0;
     std::priority_queue<Event, std::vector<Event>, Later> m_queue;
     SolverCounters m_counters;
 };
