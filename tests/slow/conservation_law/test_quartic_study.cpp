@@ -1,7 +1,8 @@
-// The convergence study of the issue: quartic flux at t = 10, particles.count = 200 ... 6400 (what
-// `particula convergence quartic --levels 6` runs), both shock treatments.  The merge variant is
-// not monotone from level to level (as S7 reports for its Julia code), so the band is on the
-// least-squares order over all levels and on the last doubling.
+// The convergence study of the issue: quartic flux at t = 10, six levels from the case's
+// particles.count (what `particula convergence quartic --levels 6` runs), both shock
+// treatments.  With shock location the method is second order (Farjoun & Seibold 2009, Fig. 6);
+// the merge variant is not monotone from level to level (as S7 reports for its Julia code), so
+// the band 1.8 leaves room for that scatter, on every doubling and on the least-squares order.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,9 +16,11 @@ using particula::Real;
 
 namespace {
 
+const std::string quartic_file = std::string(PARTICULA_SOURCE_DIR) + "/cases/quartic.toml";
+
 Real l1_at(int count, const std::string &shocks) {
     auto cfg = particula::io::Config::from_file(
-        std::string(PARTICULA_SOURCE_DIR) + "/cases/quartic.toml",
+        quartic_file,
         {"particles.count=" + std::to_string(count), "conservation_law.shocks=\"" + shocks + "\""});
     auto sim = particula::conservation_law::make_conservation_law(cfg);
     while (sim->time() < 10) sim->step(10);
@@ -27,10 +30,12 @@ Real l1_at(int count, const std::string &shocks) {
 } // namespace
 
 TEST(QuarticStudy, SixLevelsBothTreatments) {
+    auto base_cfg = particula::io::Config::from_file(quartic_file);
+    const int base = int(base_cfg.integer("particles.count"));
     for (const std::string shocks : {"merge", "track"}) {
         std::vector<Real> lx, ly;
         for (int k = 0; k < 6; ++k) {
-            const int n = 200 << k;
+            const int n = base << k;
             const Real e = l1_at(n, shocks);
             ASSERT_TRUE(std::isfinite(e));
             lx.push_back(std::log2(Real(n)));
@@ -46,6 +51,7 @@ TEST(QuarticStudy, SixLevelsBothTreatments) {
         const Real n = Real(lx.size());
         const Real order = -(n * sxy - sx * sy) / (n * sxx - sx * sx);
         EXPECT_GE(order, 1.8) << shocks;
-        EXPECT_GE(ly[4] - ly[5], 1.8) << shocks;
+        for (std::size_t k = 1; k < ly.size(); ++k)
+            EXPECT_GE(ly[k - 1] - ly[k], 1.8) << shocks << " count " << (base << (k - 1));
     }
 }
