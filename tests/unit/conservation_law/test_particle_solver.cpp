@@ -191,6 +191,40 @@ TEST(ParticleSolver, BuckleyLeverettInflectionParticles) {
         EXPECT_GT(std::log2(l1[k - 1] / l1[k]), 0.8) << l1[k - 1] << " " << l1[k];
 }
 
+// Several inflection particles on a periodic domain: f = -u^3/3 (f''' < 0 at u* = 0) and data
+// crossing u* twice per period; the merges around each inflection particle keep the area and
+// the total variation.
+TEST(ParticleSolver, PeriodicInflectionParticles) {
+    auto sim = make(R"toml(
+[equation]
+flux = "-u^3/3"
+[domain]
+xmin = -1
+xmax = 1
+periodic = true
+[initial]
+u = "0.5*sin(pi*x) + 0.1"
+[particles]
+count = 100
+)toml");
+    auto *cl = dynamic_cast<ConservationLawSimulation *>(sim.get());
+    ASSERT_NE(cl, nullptr);
+    const Real a0 = cl->solver().chain_area();
+    ASSERT_NEAR(a0, 0.2, 1e-3);
+    Real tv = cl->solver().total_variation();
+    while (sim->time() < 10) {
+        sim->step(10);
+        const Real a = cl->solver().chain_area();
+        const Real now = cl->solver().total_variation();
+        ASSERT_TRUE(std::isfinite(a) && std::isfinite(now));
+        ASSERT_NEAR(a, a0, 1e-13 * std::abs(a0)) << "t=" << sim->time();
+        ASSERT_LE(now, tv * (1 + 1e-14)) << "t=" << sim->time();
+        tv = now;
+    }
+    const auto &c = cl->solver().counters();
+    EXPECT_GT(c.inflection_merges[0] + c.inflection_merges[1] + c.inflection_merges[2], 5u);
+}
+
 TEST(ParticleSolver, BadInputIsRejected) {
     // Inflection particles need the merge treatment; two inflection points are not handled.
     EXPECT_THROW(make(riemann_case("buckley_leverett", 1.0, 0.0, "track")), particula::InputError);
