@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <span>
@@ -258,6 +259,12 @@ private:
         m_m.resize(m_n);
     }
 
+    static Real pow_d(Real x) {
+        Real y = x;
+        for (int a = 1; a < D; ++a) y *= x;
+        return y;
+    }
+
     // --- equation of state ------------------------------------------------------------
     Real pressure(Real rho, Real e) const {
         if (m_set.eos == Eos::ideal) return (m_set.gamma - 1) * rho * e;
@@ -324,8 +331,17 @@ private:
         const auto n = static_cast<std::ptrdiff_t>(m_n);
         bool failed = false;
         std::size_t failed_at = 0;
+        // The final candidate list of each particle is kept (index only) for the force loop.
+        m_nb.resize(std::size_t(std::max(1, omp_get_max_threads())));
+        m_nb_thread.resize(m_n);
+        m_nb_begin.resize(m_n);
+        m_nb_count.resize(m_n);
+        m_nb_radius.resize(m_n);
 #pragma omp parallel reduction(+ : pairs, iterations) if (m_n > parallel_threshold)
         {
+            const auto thread = std::size_t(omp_get_thread_num());
+            auto &kept = m_nb[thread];
+            kept.clear();
             std::vector<Real> cr; // candidate distances
             std::vector<std::size_t> cj;
             std::vector<Vec<D>> cdx;
@@ -336,6 +352,7 @@ private:
                 const Real mi = m_m[i];
                 Real h_lo = 0, h_hi = std::numeric_limits<Real>::infinity();
                 Real gather_h = 0;
+                Real gather_radius = 0;
                 bool converged = false;
                 Real rho_s = 0, dwdh_sum = 0;
                 for (int it = 0; it < m_set.h_max_iterations; ++it) {
@@ -346,8 +363,8 @@ private:
                         cr.clear();
                         cj.clear();
                         cdx.clear();
-                        m_search.for_each_neighbour(m_x[i],
-                                                    std::min(support * gather_h, radius_cap),
+                        gather_radius = std::min(support * gather_h, radius_cap);
+                        m_search.for_each_neighbour(m_x[i], gather_radius,
                                                     [&](std::size_t j, const Vec<D> &dx) {
                                                         cj.push_back(j);
                                                         cdx.push_back(dx);
@@ -398,6 +415,11 @@ private:
                 }
                 m_h[i] = h;
                 m_rho[i] = rho_s;
+                m_nb_thread[i] = std::uint32_t(thread);
+                m_nb_begin[i] = kept.size();
+                m_nb_count[i] = std::uint32_t(cj.size());
+                m_nb_radius[i] = gather_radius;
+                for (std::size_t j : cj) kept.push_back(std::uint32_t(j));
                 // Omega = 1 - (dh/drho) sum m_j dW/dh with dh/drho = -h/(D rho).
                 m_omega[i] =
                     m_set.scheme == Scheme::gradh ? 1 + h / (Real(D) * rho_s) * dwdh_sum : Real(1);
@@ -405,11 +427,14 @@ private:
                 Real divv = 0;
                 std::array<Real, 3> curl{0, 0, 0};
                 const Vec<D> vi = m_v[i];
+                const Real inv_h = 1 / h;
+                const Real gnorm = K::sigma() * pow_d(inv_h) * inv_h;
+                const Real r_max = support * h;
                 for (std::size_t k = 0; k < cr.size(); ++k) {
-                    if (cr[k] >= support * h) continue;
+                    if (cr[k] >= r_max) continue;
                     ++pairs;
                     const std::size_t j = cj[k];
-                    const Real g = K::grad_factor(cr[k], h) * m_m[j];
+                    const Real g = cr[k] > 0 ? K::df(cr[k] * inv_h) * gnorm / cr[k] * m_m[j] : 0;
                     const Vec<D> dv = m_v[j] - vi;
                     divv += g * dot(dv, cdx[k]);
                     if constexpr (D == 2) {
@@ -501,6 +526,20 @@ private:
         }
         copy_to_ghosts();
         (void)dt;
+        const bool gradh = m_set.scheme == Scheme::gradh;
+        // Per-particle factors of the pair terms, so that the pair loop divides only by r and
+        // by the mean density: 1/h, sigma/h^(D+1) (grad W = df(r/h) sigma/h^(D+1) dx/r) and
+        // the pressure term p/(Omega rho^2).
+        m_inv_h.resize(total);
+        m_gnorm.resize(total);
+        m_pterm.resize(total);
+        for (std::size_t i = 0; i < total; ++i) {
+            const Real inv_h = 1 / m_h[i];
+            m_inv_h[i] = inv_h;
+            m_gnorm[i] = K::sigma() * pow_d(inv_h) * inv_h;
+            m_pterm[i] = gradh ? m_p[i] / (m_omega[i] * m_rho[i] * m_rho[i])
+                               : m_p[i] / (m_rho[i] * m_rho[i]);
+        }
 
         // Pair loop: accelerations, energy rates, signal velocities.
         m_a.resize(m_n);
@@ -522,7 +561,6 @@ private:
             m_search_big.build(std::span<const Vec<D>>(m_x_big.data(), m_x_big.size()), m_box,
                                support * hmax_all);
         const Real big_radius = support * hmax_all;
-        const bool gradh = m_set.scheme == Scheme::gradh;
         const bool ideal = m_set.eos == Eos::ideal;
         const Real beta = m_set.beta;
         const Real alpha_u = ideal ? m_set.alpha_u : Real(0);
@@ -536,23 +574,23 @@ private:
             const Vec<D> xi = m_x[i], vi = m_v[i];
             const Real hi = m_h[i], rhoi = m_rho[i], pi = m_p[i], ci = m_c[i], ei = m_e[i];
             const Real vci = m_visc[i];
-            const Real pi_term = gradh ? pi / (m_omega[i] * rhoi * rhoi) : pi / (rhoi * rhoi);
+            const Real pi_term = m_pterm[i];
+            const Real inv_hi = m_inv_h[i], gnorm_i = m_gnorm[i];
             Vec<D> acc{};
             Real de_press = 0, de_diss = 0;
             Real vsig_max = 2 * ci;
             std::size_t local_pairs = 0;
             auto interact = [&](std::size_t j, const Vec<D> &dx, Real r2) {
-                const Real hj = m_h[j];
                 const Real r = std::sqrt(r2);
                 ++local_pairs;
-                const Real gi = K::grad_factor(r, hi);
-                const Real gj = K::grad_factor(r, hj);
+                const Real inv_r = r > 0 ? 1 / r : Real(0);
+                const Real gi = K::df(r * inv_hi) * gnorm_i * inv_r;
+                const Real gj = K::df(r * m_inv_h[j]) * m_gnorm[j] * inv_r;
                 const Real mj = m_m[j];
                 const Real rhoj = m_rho[j];
                 const Vec<D> dv = vi - m_v[j];
                 const Real vdx = dot(dv, dx);
-                const Real pj_term =
-                    gradh ? m_p[j] / (m_omega[j] * rhoj * rhoj) : m_p[j] / (rhoj * rhoj);
+                const Real pj_term = m_pterm[j];
                 const Real gbar = Real(0.5) * (gi + gj);
                 if (gradh) {
                     acc -= (mj * (pi_term * gi + pj_term * gj)) * dx;
@@ -561,31 +599,46 @@ private:
                     acc -= (mj * (pi_term + pj_term) * gbar) * dx;
                     de_press += mj * pj_term * gbar * vdx;
                 }
-                const Real rhobar = Real(0.5) * (rhoi + rhoj);
-                const Real w = r > 0 ? vdx / r : Real(0);
+                const Real inv_rhobar = 2 / (rhoi + rhoj);
+                const Real w = vdx * inv_r;
                 const Real mu = std::min(w, Real(0));
                 const Real vsig = ci + m_c[j] - beta * mu;
                 vsig_max = std::max(vsig_max, vsig);
                 if (mu < 0) {
                     const Real alpha_ij = Real(0.5) * (vci + m_visc[j]);
-                    const Real visc = -Real(0.5) * alpha_ij * vsig * mu / rhobar;
+                    const Real visc = -Real(0.5) * alpha_ij * vsig * mu * inv_rhobar;
                     acc -= (mj * visc * gbar) * dx;
                     de_diss += Real(0.5) * mj * visc * gbar * vdx;
                 }
                 if (alpha_u > 0) {
-                    const Real vsig_u = std::sqrt(std::abs(pi - m_p[j]) / rhobar);
-                    de_diss += alpha_u * mj * vsig_u * (ei - m_e[j]) / rhobar * gbar * r;
+                    const Real vsig_u = std::sqrt(std::abs(pi - m_p[j]) * inv_rhobar);
+                    de_diss += alpha_u * mj * vsig_u * (ei - m_e[j]) * inv_rhobar * gbar * r;
                 }
             };
             // Every j with r < support max(h_i, h_j), once: from the main grid those within
             // support max(h_i, h_big), from the coarse grid the large-h ones beyond that.
             const Real radius = support * std::max(hi, h_big);
-            m_search.for_each_neighbour(xi, radius, [&](std::size_t j, const Vec<D> &dx, Real r2) {
+            auto candidate = [&](std::size_t j, const Vec<D> &dx, Real r2) {
                 if (j == i) return;
                 const Real reach = support * std::max(hi, m_h[j]);
                 if (r2 >= reach * reach) return;
                 interact(j, dx, r2);
-            });
+            };
+            if (radius <= m_nb_radius[i]) {
+                // The density loop's candidates cover the radius: the same particles in the
+                // same order as a new query, and Box::separation gives the same dx bit for bit.
+                const std::uint32_t *list = m_nb[m_nb_thread[i]].data() + m_nb_begin[i];
+                const std::uint32_t count = m_nb_count[i];
+                const Real r2_max = radius * radius;
+                for (std::uint32_t k = 0; k < count; ++k) {
+                    const std::size_t j = list[k];
+                    const Vec<D> dx = m_box.separation(xi, m_x[j]);
+                    const Real r2 = norm2(dx);
+                    if (r2 < r2_max) candidate(j, dx, r2);
+                }
+            } else {
+                m_search.for_each_neighbour(xi, radius, candidate);
+            }
             if (has_big) {
                 const Real r2_done = radius * radius;
                 m_search_big.for_each_neighbour(xi, big_radius,
@@ -671,6 +724,12 @@ private:
     std::vector<Real> m_divv, m_curlv, m_divv_old, m_alpha, m_balsara, m_visc;
     std::vector<ParticleId> m_id;
     std::vector<std::size_t> m_source;
+    std::vector<Real> m_inv_h, m_gnorm, m_pterm; ///< per-particle factors of the force loop
+    // Candidate lists of the last density loop: per thread, and per particle where it lies.
+    std::vector<std::vector<std::uint32_t>> m_nb;
+    std::vector<std::uint32_t> m_nb_thread, m_nb_count;
+    std::vector<std::size_t> m_nb_begin;
+    std::vector<Real> m_nb_radius;
     S m_search;
     S m_search_big; ///< only the particles with a large h
     std::vector<std::size_t> m_big_index;
