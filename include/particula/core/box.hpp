@@ -7,7 +7,8 @@
 
 namespace particula {
 
-template <int D> struct Box {
+template <int D>
+struct Box {
     Vec<D> lo{};
     Vec<D> hi{};
     std::array<bool, D> periodic{};
@@ -51,8 +52,10 @@ template <int D> struct Box {
         for (int i = 0; i < D; ++i) {
             if (!periodic[std::size_t(i)]) continue;
             const Real L = length(i);
-            if (d[i] > Real(0.5) * L) d[i] -= L;
-            else if (d[i] < Real(-0.5) * L) d[i] += L;
+            if (d[i] > Real(0.5) * L)
+                d[i] -= L;
+            else if (d[i] < Real(-0.5) * L)
+                d[i] += L;
         }
         return d;
     }

@@ -12,11 +12,12 @@ namespace particula {
 
 /// The fields every method shares.  Methods keep extra per-particle state in their own
 /// arrays of the same length and reorder them with the same permutation.
-template <int D> struct Particles {
-    std::vector<Vec<D>> x;          ///< positions
-    std::vector<Vec<D>> v;          ///< velocities
-    std::vector<Real> m;            ///< masses (or weights)
-    std::vector<ParticleId> id;     ///< stable identifiers, 1-based
+template <int D>
+struct Particles {
+    std::vector<Vec<D>> x;      ///< positions
+    std::vector<Vec<D>> v;      ///< velocities
+    std::vector<Real> m;        ///< masses (or weights)
+    std::vector<ParticleId> id; ///< stable identifiers, 1-based
 
     std::size_t size() const { return x.size(); }
 

@@ -8,7 +8,8 @@
 
 namespace particula {
 
-template <int D> struct Vec {
+template <int D>
+struct Vec {
     static_assert(D >= 1 && D <= 3, "particula supports 1, 2 and 3 dimensions");
     static constexpr int dim = D;
     std::array<Real, D> c{};
@@ -51,16 +52,24 @@ template <int D> struct Vec {
     friend constexpr bool operator==(const Vec &, const Vec &) = default;
 };
 
-template <int D> constexpr Real dot(const Vec<D> &a, const Vec<D> &b) {
+template <int D>
+constexpr Real dot(const Vec<D> &a, const Vec<D> &b) {
     Real s = 0;
     for (int i = 0; i < D; ++i) s += a[i] * b[i];
     return s;
 }
-template <int D> constexpr Real norm2(const Vec<D> &a) { return dot(a, a); }
-template <int D> inline Real norm(const Vec<D> &a) { return std::sqrt(norm2(a)); }
+template <int D>
+constexpr Real norm2(const Vec<D> &a) {
+    return dot(a, a);
+}
+template <int D>
+inline Real norm(const Vec<D> &a) {
+    return std::sqrt(norm2(a));
+}
 
 /// Zero-padded three-component copy, the layout of snapshot files.
-template <int D> constexpr std::array<Real, 3> pad3(const Vec<D> &a) {
+template <int D>
+constexpr std::array<Real, 3> pad3(const Vec<D> &a) {
     std::array<Real, 3> r{0, 0, 0};
     for (int i = 0; i < D; ++i) r[std::size_t(i)] = a[i];
     return r;

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "particula/core/error.hpp"
+#include "particula/core/error_norms.hpp"
 
 namespace particula::characteristics {
 
@@ -156,21 +157,12 @@ std::vector<Total> CharacteristicSimulation::totals() const {
 
 std::vector<FieldError> CharacteristicSimulation::errors() const {
     const std::vector<Real> x = positions(), rho = densities(), dx = voronoi_lengths();
-    FieldError er{"rho"}, ex{"x"};
+    ErrorNorms er("rho"), ex("x");
     for (std::size_t j = 0; j < m_n; ++j) {
-        const Real e_rho = std::abs(rho[j] - m_exact.density(x[j], m_time));
-        const Real e_x = std::abs(x[j] - m_exact.position(m_x0[j], m_time).x);
-        er.l1 += e_rho * dx[j];
-        er.l2 += e_rho * e_rho * dx[j];
-        er.linf = std::max(er.linf, e_rho);
-        ex.l1 += e_x * dx[j];
-        ex.l2 += e_x * e_x * dx[j];
-        ex.linf = std::max(ex.linf, e_x);
-        if (!std::isfinite(e_rho) || !std::isfinite(e_x)) er.linf = ex.linf = e_rho + e_x;
+        er.add(rho[j] - m_exact.density(x[j], m_time), dx[j]);
+        ex.add(x[j] - m_exact.position(m_x0[j], m_time).x, dx[j]);
     }
-    er.l2 = std::sqrt(er.l2);
-    ex.l2 = std::sqrt(ex.l2);
-    return {er, ex};
+    return {er.result(), ex.result()};
 }
 
 Snapshot CharacteristicSimulation::snapshot() const {

@@ -8,15 +8,12 @@
 #include <fmt/format.h>
 
 #include "particula/core/error.hpp"
+#include "particula/core/error_norms.hpp"
+#include "particula/core/quadrature.hpp"
 
 namespace particula::finite_volume {
 
 namespace {
-
-constexpr std::array<Real, 4> gauss8_nodes{0.1834346424956498, 0.5255324099163290,
-                                           0.7966664774136267, 0.9602898564975363};
-constexpr std::array<Real, 4> gauss8_weights{0.3626837833783620, 0.3137066458778873,
-                                             0.2223810344533745, 0.1012285362903763};
 
 Real minmod(Real a, Real b) {
     if (a * b <= 0) return 0;
@@ -27,11 +24,7 @@ Real minmod(Real a, Real b) {
 template <class G>
 Real cell_average(G g, Real l, Real r, const std::vector<Real> &cuts) {
     Real s = 0, a = l;
-    auto piece = [&](Real x0, Real x1) {
-        const Real m = Real(0.5) * (x0 + x1), h = Real(0.5) * (x1 - x0);
-        for (std::size_t k = 0; k < 4; ++k)
-            s += h * gauss8_weights[k] * (g(m - h * gauss8_nodes[k]) + g(m + h * gauss8_nodes[k]));
-    };
+    auto piece = [&](Real x0, Real x1) { s += integrate_gauss8(x0, x1, g); };
     for (Real c : cuts) {
         if (c <= a || c >= r) continue;
         piece(a, c);
@@ -139,20 +132,16 @@ Real FvSolver::mass() const {
 }
 
 FieldError FvSolver::error() const {
-    FieldError e{std::string(1, 'u'), 0, 0, 0};
-    if (!m_problem.has_exact()) return e;
+    if (!m_problem.has_exact()) return FieldError{"u", 0, 0, 0};
+    ErrorNorms e("u");
     const std::vector<Real> shocks = m_problem.exact_shocks(m_t);
     const Real t = m_t;
     auto g = [&](Real x) { return m_problem.exact(x, t); };
     for (std::size_t i = 0; i < m_u.size(); ++i) {
         const Real l = m_problem.xmin + Real(i) * m_dx;
-        const Real d = std::abs(m_u[i] - cell_average(g, l, l + m_dx, shocks));
-        e.l1 += d * m_dx;
-        e.l2 += d * d * m_dx;
-        e.linf = std::max(e.linf, d);
+        e.add(m_u[i] - cell_average(g, l, l + m_dx, shocks), m_dx);
     }
-    e.l2 = std::sqrt(e.l2);
-    return e;
+    return e.result();
 }
 
 } // namespace particula::finite_volume

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "particula/core/error_norms.hpp"
+
 namespace particula::shallow_water {
 
 ShallowWaterSimulation::ShallowWaterSimulation(
@@ -54,20 +56,13 @@ std::vector<FieldError> ShallowWaterSimulation::errors() const {
     if (!m_exact) return {};
     const Solver &s = m_solver;
     const auto d = s.voronoi_lengths();
-    FieldError eh{"depth"}, eu{"u"};
+    ErrorNorms eh("depth"), eu("u");
     for (std::size_t i = 0; i < s.size(); ++i) {
         const auto e = m_exact(s.x()[i], s.time());
-        const Real a = std::abs(s.h()[i] - e.depth), b = std::abs(s.u()[i] - e.velocity);
-        eh.l1 += a * d[i];
-        eh.l2 += a * a * d[i];
-        eh.linf = std::max(eh.linf, a);
-        eu.l1 += b * d[i];
-        eu.l2 += b * b * d[i];
-        eu.linf = std::max(eu.linf, b);
+        eh.add(s.h()[i] - e.depth, d[i]);
+        eu.add(s.u()[i] - e.velocity, d[i]);
     }
-    eh.l2 = std::sqrt(eh.l2);
-    eu.l2 = std::sqrt(eu.l2);
-    return {eh, eu};
+    return {eh.result(), eu.result()};
 }
 
 } // namespace particula::shallow_water

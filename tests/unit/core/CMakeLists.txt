@@ -1,0 +1,1 @@
+particula_add_tests(LABEL unit DEPENDS particula::core)
