@@ -138,6 +138,14 @@ def plot_snapshot(run_dir, index, requested, title):
                 if field in curve and xname in curve:
                     style = dict(color="k", lw=1.3) if name == "exact" else dict(color="tab:orange", lw=0.9)
                     ax.plot(curve[xname], curve[field], "-", label=name, **style)
+            # An exact solution that is singular somewhere (Sedov's e at r = 0) must not
+            # flatten the particles: then the particles' range sets the axis.
+            vals = particles[field][np.isfinite(particles[field])]
+            ex = exact.get(field)
+            if vals.size and ex is not None and np.nanmax(np.abs(ex)) > 5 * max(np.abs(vals).max(), 1e-300):
+                lo_, hi_ = vals.min(), vals.max()
+                pad = 0.05 * (hi_ - lo_ if hi_ > lo_ else max(abs(hi_), 1.0))
+                ax.set_ylim(lo_ - pad, hi_ + pad)
             ax.set_xlabel(xname)
             ax.set_ylabel(LABELS.get(field, field))
             ax.grid(alpha=0.3)
