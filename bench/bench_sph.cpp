@@ -38,7 +38,7 @@ void BM_SphStep(benchmark::State &state) {
     s.eta = 1.2;
     Sim sim(lattice_box(n), s);
     double search = 0, density = 0, force = 0;
-    std::size_t pairs = 0, steps = 0;
+    std::size_t pairs = 0, steps = 0, iterations = 0;
     for (auto _ : state) {
         sim.step(1e9);
         const auto &st = sim.stats();
@@ -46,6 +46,7 @@ void BM_SphStep(benchmark::State &state) {
         density += st.density_seconds;
         force += st.force_seconds;
         pairs += st.density_pairs + st.force_pairs;
+        iterations += st.h_iterations;
         ++steps;
     }
     const double threads = omp_get_max_threads();
@@ -53,6 +54,7 @@ void BM_SphStep(benchmark::State &state) {
     state.counters["particles"] = particles;
     state.counters["threads"] = threads;
     state.counters["neighbours"] = double(sim.stats().force_pairs) / particles;
+    state.counters["h_sweeps"] = double(iterations) / (particles * double(steps));
     state.counters["search_s"] = search / double(steps);
     state.counters["density_s"] = density / double(steps);
     state.counters["force_s"] = force / double(steps);

@@ -289,6 +289,7 @@ private:
             for (std::size_t i = 0; i < m_n; ++i) out[i] = col[perm[i]];
             col.swap(out);
         };
+        m_verlet_valid = false; // the lists hold the old indices
         apply(m_x);
         apply(m_v);
         apply(m_m);
@@ -318,7 +319,7 @@ private:
     // --- density and smoothing length -------------------------------------------------
     /// Solve rho_i(h_i) = m_i (eta/h_i)^D for every real particle (Newton, bisection when
     /// Newton leaves the bracket); then Omega, div v and |curl v|.
-    void compute_density(Real search_h) {
+    void compute_density(Real search_h, Real h_cell) {
         const Real support = K::support;
         const std::size_t total = m_x.size();
         m_rho.resize(total);
@@ -337,11 +338,33 @@ private:
         m_nb_begin.resize(m_n);
         m_nb_count.resize(m_n);
         m_nb_radius.resize(m_n);
+        // Verlet lists: candidates within the gather radius plus a skin at the positions
+        // m_x_ref, valid while the particles have moved less than the skin allows.  They are
+        // rebuilt when half the skin is used up and after a reordering; not used with mirror
+        // particles (their set changes every step).
+        const bool no_ghosts = m_x.size() == m_n;
+        Real max_disp = 0;
+        if (no_ghosts && m_verlet_valid)
+            for (std::size_t i = 0; i < m_n; ++i)
+                max_disp = std::max(max_disp, norm(m_box.separation(m_x[i], m_x_ref[i])));
+        const bool rebuild = no_ghosts && (!m_verlet_valid || 4 * max_disp > m_skin);
+        const bool use_verlet = no_ghosts && m_verlet_valid && !rebuild;
+        if (rebuild) {
+            max_disp = 0;
+            m_skin = Real(0.15) * support * h_cell;
+            m_vl.resize(std::max(m_vl.size(), m_nb.size()));
+            m_vl_thread.resize(m_n);
+            m_vl_begin.resize(m_n);
+            m_vl_count.resize(m_n);
+            m_vl_radius.assign(m_n, 0);
+        }
+        const Real skin = m_skin;
 #pragma omp parallel reduction(+ : pairs, iterations) if (m_n > parallel_threshold)
         {
             const auto thread = std::size_t(omp_get_thread_num());
             auto &kept = m_nb[thread];
             kept.clear();
+            if (rebuild) m_vl[thread].clear();
             std::vector<Real> cr; // candidate distances
             std::vector<std::size_t> cj;
             std::vector<Vec<D>> cdx;
@@ -364,12 +387,38 @@ private:
                         cj.clear();
                         cdx.clear();
                         gather_radius = std::min(support * gather_h, radius_cap);
-                        m_search.for_each_neighbour(m_x[i], gather_radius,
-                                                    [&](std::size_t j, const Vec<D> &dx) {
-                                                        cj.push_back(j);
-                                                        cdx.push_back(dx);
-                                                        cr.push_back(norm(dx));
-                                                    });
+                        const Real r2_gather = gather_radius * gather_radius;
+                        auto take = [&](std::size_t j, const Vec<D> &dx, Real r2) {
+                            cj.push_back(j);
+                            cdx.push_back(dx);
+                            cr.push_back(std::sqrt(r2));
+                        };
+                        if (use_verlet && gather_radius + 2 * max_disp <= m_vl_radius[i]) {
+                            // Every particle now within the gather radius is in the list.
+                            const std::uint32_t *list = m_vl[m_vl_thread[i]].data() + m_vl_begin[i];
+                            const std::uint32_t count = m_vl_count[i];
+                            const Vec<D> xi = m_x[i];
+                            for (std::uint32_t k = 0; k < count; ++k) {
+                                const std::size_t j = list[k];
+                                const Vec<D> dx = m_box.separation(xi, m_x[j]);
+                                const Real r2 = norm2(dx);
+                                if (r2 < r2_gather) take(j, dx, r2);
+                            }
+                        } else if (rebuild) {
+                            auto &vl = m_vl[thread];
+                            m_vl_thread[i] = std::uint32_t(thread);
+                            m_vl_begin[i] = vl.size();
+                            m_vl_radius[i] = gather_radius + skin;
+                            m_search.for_each_neighbour(
+                                m_x[i], gather_radius + skin,
+                                [&](std::size_t j, const Vec<D> &dx, Real r2) {
+                                    vl.push_back(std::uint32_t(j));
+                                    if (r2 < r2_gather) take(j, dx, r2);
+                                });
+                            m_vl_count[i] = std::uint32_t(vl.size() - m_vl_begin[i]);
+                        } else {
+                            m_search.for_each_neighbour(m_x[i], gather_radius, take);
+                        }
                     }
                     ++iterations;
                     // W and dW/dh share f(q): sigma f / h^D and -sigma (D f + q f') / h^(D+1).
@@ -450,6 +499,10 @@ private:
                 m_curlv[i] = curl_norm<D>(curl) * norm_factor;
             }
         }
+        if (rebuild) {
+            m_x_ref.assign(m_x.begin(), m_x.begin() + std::ptrdiff_t(m_n));
+            m_verlet_valid = true;
+        }
         m_stats.density_pairs = pairs;
         m_stats.h_iterations = iterations;
         if (failed)
@@ -496,7 +549,7 @@ private:
                 continue;
             }
             const double t_density = omp_get_wtime();
-            compute_density(search_h);
+            compute_density(search_h, h_cell);
             m_stats.density_seconds += omp_get_wtime() - t_density;
             ++m_stats.ghost_passes;
             const Real new_max = h_max_real();
@@ -730,6 +783,14 @@ private:
     std::vector<std::uint32_t> m_nb_thread, m_nb_count;
     std::vector<std::size_t> m_nb_begin;
     std::vector<Real> m_nb_radius;
+    // Verlet lists over several steps (see compute_density).
+    std::vector<std::vector<std::uint32_t>> m_vl;
+    std::vector<std::uint32_t> m_vl_thread, m_vl_count;
+    std::vector<std::size_t> m_vl_begin;
+    std::vector<Real> m_vl_radius;
+    std::vector<Vec<D>> m_x_ref;
+    Real m_skin = 0;
+    bool m_verlet_valid = false;
     S m_search;
     S m_search_big; ///< only the particles with a large h
     std::vector<std::size_t> m_big_index;
