@@ -586,7 +586,10 @@ private:
         m_inv_h.resize(total);
         m_gnorm.resize(total);
         m_pterm.resize(total);
-        for (std::size_t i = 0; i < total; ++i) {
+        const auto n_total = static_cast<std::ptrdiff_t>(total);
+#pragma omp parallel for schedule(static) if (m_n > parallel_threshold)
+        for (std::ptrdiff_t ii = 0; ii < n_total; ++ii) {
+            const auto i = std::size_t(ii);
             const Real inv_h = 1 / m_h[i];
             m_inv_h[i] = inv_h;
             m_gnorm[i] = K::sigma() * pow_d(inv_h) * inv_h;
@@ -657,7 +660,9 @@ private:
                 const Real mu = std::min(w, Real(0));
                 const Real vsig = ci + m_c[j] - beta * mu;
                 vsig_max = std::max(vsig_max, vsig);
-                if (mu < 0) {
+                {
+                    // No branch on mu < 0 (a coin flip for the predictor): for receding pairs
+                    // mu = 0 and the terms are zero.
                     const Real alpha_ij = Real(0.5) * (vci + m_visc[j]);
                     const Real visc = -Real(0.5) * alpha_ij * vsig * mu * inv_rhobar;
                     acc -= (mj * visc * gbar) * dx;
