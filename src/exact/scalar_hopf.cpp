@@ -8,15 +8,12 @@
 #include <fmt/format.h>
 
 #include "particula/core/error.hpp"
+#include "particula/core/quadrature.hpp"
 
 namespace particula::exact {
 
 namespace {
 
-constexpr std::array<Real, 4> gauss8_nodes{0.1834346424956498, 0.5255324099163290,
-                                           0.7966664774136267, 0.9602898564975363};
-constexpr std::array<Real, 4> gauss8_weights{0.3626837833783620, 0.3137066458778873,
-                                             0.2223810344533745, 0.1012285362903763};
 // Samples of the characteristic equation per foot search; enough to see every fold of data
 // varying on scales above 1/100 of the foot range.
 constexpr int foot_samples = 400;

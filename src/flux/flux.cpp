@@ -6,16 +6,11 @@
 #include <utility>
 
 #include "particula/core/error.hpp"
+#include "particula/core/quadrature.hpp"
 
 namespace particula::flux {
 
 namespace {
-
-// Gauss-Legendre rule with 8 points on [-1, 1]: exact for polynomials of degree 15.
-constexpr std::array<Real, 4> gauss8_nodes{0.1834346424956498, 0.5255324099163290,
-                                           0.7966664774136267, 0.9602898564975363};
-constexpr std::array<Real, 4> gauss8_weights{0.3626837833783620, 0.3137066458778873,
-                                             0.2223810344533745, 0.1012285362903763};
 
 int sign_of(Real v) { return (v > 0) - (v < 0); }
 
