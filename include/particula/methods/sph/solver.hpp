@@ -583,18 +583,26 @@ private:
         // Per-particle factors of the pair terms, so that the pair loop divides only by r and
         // by the mean density: 1/h, sigma/h^(D+1) (grad W = df(r/h) sigma/h^(D+1) dx/r) and
         // the pressure term p/(Omega rho^2).
-        m_inv_h.resize(total);
-        m_gnorm.resize(total);
-        m_pterm.resize(total);
+        m_pair.resize(total);
         const auto n_total = static_cast<std::ptrdiff_t>(total);
 #pragma omp parallel for schedule(static) if (m_n > parallel_threshold)
         for (std::ptrdiff_t ii = 0; ii < n_total; ++ii) {
             const auto i = std::size_t(ii);
             const Real inv_h = 1 / m_h[i];
-            m_inv_h[i] = inv_h;
-            m_gnorm[i] = K::sigma() * pow_d(inv_h) * inv_h;
-            m_pterm[i] = gradh ? m_p[i] / (m_omega[i] * m_rho[i] * m_rho[i])
-                               : m_p[i] / (m_rho[i] * m_rho[i]);
+            PairData &d = m_pair[i];
+            d.x = m_x[i];
+            d.v = m_v[i];
+            d.h = m_h[i];
+            d.inv_h = inv_h;
+            d.gnorm = K::sigma() * pow_d(inv_h) * inv_h;
+            d.m = m_m[i];
+            d.rho = m_rho[i];
+            d.pterm = gradh ? m_p[i] / (m_omega[i] * m_rho[i] * m_rho[i])
+                            : m_p[i] / (m_rho[i] * m_rho[i]);
+            d.c = m_c[i];
+            d.visc = m_visc[i];
+            d.p = m_p[i];
+            d.e = m_e[i];
         }
 
         // Pair loop: accelerations, energy rates, signal velocities.
@@ -630,8 +638,8 @@ private:
             const Vec<D> xi = m_x[i], vi = m_v[i];
             const Real hi = m_h[i], rhoi = m_rho[i], pi = m_p[i], ci = m_c[i], ei = m_e[i];
             const Real vci = m_visc[i];
-            const Real pi_term = m_pterm[i];
-            const Real inv_hi = m_inv_h[i], gnorm_i = m_gnorm[i];
+            const Real pi_term = m_pair[i].pterm;
+            const Real inv_hi = m_pair[i].inv_h, gnorm_i = m_pair[i].gnorm;
             Vec<D> acc{};
             Real de_press = 0, de_diss = 0;
             Real vsig_max = 2 * ci;
@@ -641,12 +649,13 @@ private:
                 ++local_pairs;
                 const Real inv_r = r > 0 ? 1 / r : Real(0);
                 const Real gi = K::df(r * inv_hi) * gnorm_i * inv_r;
-                const Real gj = K::df(r * m_inv_h[j]) * m_gnorm[j] * inv_r;
-                const Real mj = m_m[j];
-                const Real rhoj = m_rho[j];
-                const Vec<D> dv = vi - m_v[j];
+                const PairData &pj = m_pair[j];
+                const Real gj = K::df(r * pj.inv_h) * pj.gnorm * inv_r;
+                const Real mj = pj.m;
+                const Real rhoj = pj.rho;
+                const Vec<D> dv = vi - pj.v;
                 const Real vdx = dot(dv, dx);
-                const Real pj_term = m_pterm[j];
+                const Real pj_term = pj.pterm;
                 const Real gbar = Real(0.5) * (gi + gj);
                 if (gradh) {
                     acc -= (mj * (pi_term * gi + pj_term * gj)) * dx;
@@ -658,19 +667,19 @@ private:
                 const Real inv_rhobar = 2 / (rhoi + rhoj);
                 const Real w = vdx * inv_r;
                 const Real mu = std::min(w, Real(0));
-                const Real vsig = ci + m_c[j] - beta * mu;
+                const Real vsig = ci + pj.c - beta * mu;
                 vsig_max = std::max(vsig_max, vsig);
                 {
                     // No branch on mu < 0 (a coin flip for the predictor): for receding pairs
                     // mu = 0 and the terms are zero.
-                    const Real alpha_ij = Real(0.5) * (vci + m_visc[j]);
+                    const Real alpha_ij = Real(0.5) * (vci + pj.visc);
                     const Real visc = -Real(0.5) * alpha_ij * vsig * mu * inv_rhobar;
                     acc -= (mj * visc * gbar) * dx;
                     de_diss += Real(0.5) * mj * visc * gbar * vdx;
                 }
                 if (alpha_u > 0) {
-                    const Real vsig_u = std::sqrt(std::abs(pi - m_p[j]) * inv_rhobar);
-                    de_diss += alpha_u * mj * vsig_u * (ei - m_e[j]) * inv_rhobar * gbar * r;
+                    const Real vsig_u = std::sqrt(std::abs(pi - pj.p) * inv_rhobar);
+                    de_diss += alpha_u * mj * vsig_u * (ei - pj.e) * inv_rhobar * gbar * r;
                 }
             };
             // Every j with r < support max(h_i, h_j), once: from the main grid those within
@@ -678,7 +687,7 @@ private:
             const Real radius = support * std::max(hi, h_big);
             auto candidate = [&](std::size_t j, const Vec<D> &dx, Real r2) {
                 if (j == i) return;
-                const Real reach = support * std::max(hi, m_h[j]);
+                const Real reach = support * std::max(hi, m_pair[j].h);
                 if (r2 >= reach * reach) return;
                 interact(j, dx, r2);
             };
@@ -690,7 +699,7 @@ private:
                 const Real r2_max = radius * radius;
                 for (std::uint32_t k = 0; k < count; ++k) {
                     const std::size_t j = list[k];
-                    const Vec<D> dx = m_box.separation(xi, m_x[j]);
+                    const Vec<D> dx = m_box.separation(xi, m_pair[j].x);
                     const Real r2 = norm2(dx);
                     if (r2 < r2_max) candidate(j, dx, r2);
                 }
@@ -782,7 +791,13 @@ private:
     std::vector<Real> m_divv, m_curlv, m_divv_old, m_alpha, m_balsara, m_visc;
     std::vector<ParticleId> m_id;
     std::vector<std::size_t> m_source;
-    std::vector<Real> m_inv_h, m_gnorm, m_pterm; ///< per-particle factors of the force loop
+    /// What the force loop reads of a neighbour, in one place (two cache lines in 3D) rather
+    /// than in a dozen arrays; with 1/h, sigma/h^(D+1) and p/(Omega rho^2) precomputed.
+    struct PairData {
+        Vec<D> x, v;
+        Real h, inv_h, gnorm, m, rho, pterm, c, visc, p, e;
+    };
+    std::vector<PairData> m_pair;
     // Candidate lists of the last density loop: per thread, and per particle where it lies.
     std::vector<std::vector<std::uint32_t>> m_nb;
     std::vector<std::uint32_t> m_nb_thread, m_nb_count;
