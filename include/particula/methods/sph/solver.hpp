@@ -393,7 +393,8 @@ private:
                             cdx.push_back(dx);
                             cr.push_back(std::sqrt(r2));
                         };
-                        if (use_verlet && gather_radius + 2 * max_disp <= m_vl_radius[i]) {
+                        if (use_verlet &&
+                            (gather_radius + 2 * max_disp) * (1 + Real(1e-12)) <= m_vl_radius[i]) {
                             // Every particle now within the gather radius is in the list.
                             const std::uint32_t *list = m_vl[m_vl_thread[i]].data() + m_vl_begin[i];
                             const std::uint32_t count = m_vl_count[i];
