@@ -30,10 +30,10 @@ int cmd_convergence(const CaseOptions &opt, int levels) {
     fmt::print("{}", run::format_table(table));
     io::write_table_csv(out / "convergence.csv", table);
     fmt::print("\nwrote {}\n", (out / "convergence.csv").string());
-    const std::string cmd = fmt::format("{} '{}' '{}' '{}'", run::python_interpreter(),
-                                        (run::python_dir() / "plot_convergence.py").string(),
-                                        (out / "convergence.csv").string(),
-                                        (out / "convergence.png").string());
+    const std::string cmd =
+        fmt::format("{} '{}' '{}' '{}'", run::python_interpreter(),
+                    (run::python_dir() / "plot_convergence.py").string(),
+                    (out / "convergence.csv").string(), (out / "convergence.png").string());
     if (std::system(cmd.c_str()) != 0) {
         fmt::print(stderr, "particula: the convergence plot failed (is python3-matplotlib "
                            "installed? scripts/setup installs it)\n");
@@ -43,9 +43,9 @@ int cmd_convergence(const CaseOptions &opt, int levels) {
 }
 
 int plot_run_directory(const std::filesystem::path &dir) {
-    const std::string cmd = fmt::format("{} '{}' '{}'", run::python_interpreter(),
-                                        (run::python_dir() / "particula_plot.py").string(),
-                                        dir.string());
+    const std::string cmd =
+        fmt::format("{} '{}' '{}'", run::python_interpreter(),
+                    (run::python_dir() / "particula_plot.py").string(), dir.string());
     const int rc = std::system(cmd.c_str());
     if (rc != 0) {
         fmt::print(stderr, "particula: plotting failed (is python3-matplotlib installed? "

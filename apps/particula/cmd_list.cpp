@@ -39,11 +39,13 @@ int cmd_list() {
         wm = std::max(wm, r.method.size());
     }
     fmt::print("{:<{}}  {:<{}}  {}\n", "case", w, "method", wm, "description");
-    for (const auto &r : rows) fmt::print("{:<{}}  {:<{}}  {}\n", r.name, w, r.method, wm, r.description);
+    for (const auto &r : rows)
+        fmt::print("{:<{}}  {:<{}}  {}\n", r.name, w, r.method, wm, r.description);
     fmt::print("\nMethods:\n");
     for (const auto &m : run::methods()) fmt::print("  {:<18} {}\n", m.name, m.summary);
-    fmt::print("\nCases are read from {}; run one with 'particula run CASE', or pass a TOML file.\n",
-               dir.string());
+    fmt::print(
+        "\nCases are read from {}; run one with 'particula run CASE', or pass a TOML file.\n",
+        dir.string());
     return 0;
 }
 

@@ -11,9 +11,9 @@ int cmd_run(const CaseOptions &opt, bool plot, const std::atomic<bool> &stop) {
     const auto file = resolve_case(opt.case_or_file);
     // Everything is validated before anything is written.
     run::PreparedRun prepared = run::prepare(io::Config::from_file(file, opt.overrides));
-    const std::filesystem::path out =
-        opt.output.empty() ? std::filesystem::path("runs") / prepared.config.name()
-                           : std::filesystem::path(opt.output);
+    const std::filesystem::path out = opt.output.empty()
+                                          ? std::filesystem::path("runs") / prepared.config.name()
+                                          : std::filesystem::path(opt.output);
     run::check_output_dir(out);
     fmt::print(stderr, "particula: {} ({}, {} particles) -> {}\n", prepared.config.name(),
                prepared.method, prepared.sim->particle_count(), out.string());

@@ -19,7 +19,8 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
 
 void add_case_options(CLI::App *cmd, particula::cli::CaseOptions &opt, bool output = true) {
-    cmd->add_option("case", opt.case_or_file, "built-in case name (see 'particula list') or TOML file")
+    cmd->add_option("case", opt.case_or_file,
+                    "built-in case name (see 'particula list') or TOML file")
         ->required();
     cmd->add_option("--set", opt.overrides,
                     "override a key of the case file: section.key=value (repeatable)")

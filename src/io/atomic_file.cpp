@@ -13,8 +13,8 @@ namespace particula::io {
 void write_atomically(const std::filesystem::path &target,
                       const std::function<void(const std::filesystem::path &)> &write) {
     namespace fs = std::filesystem;
-    const fs::path tmp = target.parent_path() /
-                         fmt::format(".{}.tmp{}", target.filename().string(), ::getpid());
+    const fs::path tmp =
+        target.parent_path() / fmt::format(".{}.tmp{}", target.filename().string(), ::getpid());
     try {
         write(tmp);
     } catch (...) {

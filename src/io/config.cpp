@@ -20,8 +20,8 @@ std::vector<std::string> split_key(std::string_view key) {
     std::size_t start = 0;
     while (true) {
         const std::size_t dot = key.find('.', start);
-        parts.emplace_back(key.substr(start, dot == std::string_view::npos ? key.size() - start
-                                                                             : dot - start));
+        parts.emplace_back(
+            key.substr(start, dot == std::string_view::npos ? key.size() - start : dot - start));
         if (dot == std::string_view::npos) break;
         start = dot + 1;
     }
@@ -30,13 +30,20 @@ std::vector<std::string> split_key(std::string_view key) {
 
 std::string type_name(const Value &v) {
     switch (v.type()) {
-    case toml::value_t::boolean: return "a boolean";
-    case toml::value_t::integer: return "an integer";
-    case toml::value_t::floating: return "a number";
-    case toml::value_t::string: return "a string";
-    case toml::value_t::array: return "an array";
-    case toml::value_t::table: return "a table";
-    default: return "a date or time";
+    case toml::value_t::boolean:
+        return "a boolean";
+    case toml::value_t::integer:
+        return "an integer";
+    case toml::value_t::floating:
+        return "a number";
+    case toml::value_t::string:
+        return "a string";
+    case toml::value_t::array:
+        return "an array";
+    case toml::value_t::table:
+        return "a table";
+    default:
+        return "a date or time";
     }
 }
 
@@ -117,8 +124,8 @@ struct Config::Impl {
             auto it = table.find(parts[i]);
             if (it == table.end()) it = table.emplace(parts[i], Value(toml::table{})).first;
             if (!it->second.is_table())
-                throw InputError(fmt::format("--set {}: '{}' is not a table in {}", text,
-                                             parts[i], source));
+                throw InputError(
+                    fmt::format("--set {}: '{}' is not a table in {}", text, parts[i], source));
             t = &it->second;
         }
         t->as_table().insert_or_assign(parts.back(), std::move(v));
@@ -186,10 +193,9 @@ Config Config::from_string(std::string_view toml_text, std::string source_name,
         std::string msg = e.what();
         std::string first = msg.substr(0, msg.find('\n'));
         const auto loc = e.location();
-        throw InputError(fmt::format("{}:{}: not valid TOML: {}", source_name, loc.line(),
-                                     first.substr(first.find(']') == std::string::npos
-                                                      ? 0
-                                                      : first.find(']') + 1)));
+        throw InputError(fmt::format(
+            "{}:{}: not valid TOML: {}", source_name, loc.line(),
+            first.substr(first.find(']') == std::string::npos ? 0 : first.find(']') + 1)));
     } catch (const std::exception &e) {
         throw InputError(fmt::format("{}: not valid TOML: {}", source_name, e.what()));
     }
@@ -239,8 +245,7 @@ Real Config::real(std::string_view key, std::optional<Real> def, Bounds bounds) 
     return r;
 }
 
-std::int64_t Config::integer(std::string_view key, std::optional<std::int64_t> def,
-                             Bounds bounds) {
+std::int64_t Config::integer(std::string_view key, std::optional<std::int64_t> def, Bounds bounds) {
     const Value *v = m_impl->find(key);
     if (!v) {
         if (!def)
@@ -250,11 +255,13 @@ std::int64_t Config::integer(std::string_view key, std::optional<std::int64_t> d
         return *def;
     }
     std::int64_t i = 0;
-    if (v->is_integer()) i = v->as_integer();
+    if (v->is_integer())
+        i = v->as_integer();
     else if (v->is_floating() && std::floor(v->as_floating()) == v->as_floating() &&
              std::abs(v->as_floating()) < 9e15)
         i = static_cast<std::int64_t>(v->as_floating());
-    else fail(key, fmt::format("expected an integer, got {}", type_name(*v)));
+    else
+        fail(key, fmt::format("expected an integer, got {}", type_name(*v)));
     if (!bounds.contains(static_cast<Real>(i)))
         fail(key, fmt::format("{} is not allowed: must be {}", i, bounds.describe()));
     m_impl->record(key, Value(i));
@@ -265,13 +272,12 @@ bool Config::boolean(std::string_view key, std::optional<bool> def) {
     const Value *v = m_impl->find(key);
     if (!v) {
         if (!def)
-            throw InputError(fmt::format("{}: missing required key '{}' (true or false)",
-                                         m_impl->source, key));
+            throw InputError(
+                fmt::format("{}: missing required key '{}' (true or false)", m_impl->source, key));
         m_impl->record(key, Value(*def));
         return *def;
     }
-    if (!v->is_boolean())
-        fail(key, fmt::format("expected true or false, got {}", type_name(*v)));
+    if (!v->is_boolean()) fail(key, fmt::format("expected true or false, got {}", type_name(*v)));
     m_impl->record(key, *v);
     return v->as_boolean();
 }
@@ -341,10 +347,14 @@ expr::Expression Config::expression(std::string_view key, const std::vector<std:
         text = *def;
         m_impl->record(key, Value(text));
     } else {
-        if (v->is_string()) text = v->as_string().str;
-        else if (v->is_floating()) text = fmt::format("{}", v->as_floating());
-        else if (v->is_integer()) text = fmt::format("{}", v->as_integer());
-        else fail(key, fmt::format("expected an expression string, got {}", type_name(*v)));
+        if (v->is_string())
+            text = v->as_string().str;
+        else if (v->is_floating())
+            text = fmt::format("{}", v->as_floating());
+        else if (v->is_integer())
+            text = fmt::format("{}", v->as_integer());
+        else
+            fail(key, fmt::format("expected an expression string, got {}", type_name(*v)));
         m_impl->record(key, *v);
     }
     try {
@@ -366,9 +376,8 @@ void Config::check_all_used() const {
     for (const auto &u : m_impl->used)
         if (u.rfind(section, 0) == 0 && u.find('.', section.size()) == std::string::npos)
             known += (known.empty() ? "" : ", ") + u.substr(section.size());
-    m_impl->fail(key, fmt::format("unknown key{}", known.empty()
-                                                       ? std::string()
-                                                       : " (known here: " + known + ")"));
+    m_impl->fail(key, fmt::format("unknown key{}",
+                                  known.empty() ? std::string() : " (known here: " + known + ")"));
 }
 
 std::optional<Real> Config::resolved_real(std::string_view key) const {

@@ -31,7 +31,8 @@ std::string snapshot_csv(const Snapshot &s) {
         if (!s.velocities.empty())
             for (std::size_t a = 0; a < d; ++a)
                 fmt::format_to(std::back_inserter(row), ",{:.17g}", s.velocities[i][a]);
-        for (const auto &f : s.fields) fmt::format_to(std::back_inserter(row), ",{:.17g}", f.values[i]);
+        for (const auto &f : s.fields)
+            fmt::format_to(std::back_inserter(row), ",{:.17g}", f.values[i]);
         row.push_back('\n');
         out.append(row.data(), row.size());
     }
@@ -75,7 +76,8 @@ Table read_table_csv(const std::filesystem::path &file) {
             try {
                 row.push_back(std::stod(cell));
             } catch (const std::exception &) {
-                throw IoError(fmt::format("{}:{}: not a number: '{}'", file.string(), lineno, cell));
+                throw IoError(
+                    fmt::format("{}:{}: not a number: '{}'", file.string(), lineno, cell));
             }
         }
         if (row.size() != names.size())

@@ -16,9 +16,12 @@ namespace {
 
 std::string vtk_name(const std::string &hdf5_name) {
     static const std::map<std::string, std::string> names = {
-        {"Densities", "Density"},       {"Masses", "Mass"},
-        {"SmoothingLengths", "SmoothingLength"}, {"InternalEnergies", "InternalEnergy"},
-        {"Pressures", "Pressure"},     {"Heights", "Height"},
+        {"Densities", "Density"},
+        {"Masses", "Mass"},
+        {"SmoothingLengths", "SmoothingLength"},
+        {"InternalEnergies", "InternalEnergy"},
+        {"Pressures", "Pressure"},
+        {"Heights", "Height"},
         {"Values", "Value"}};
     auto it = names.find(hdf5_name);
     return it == names.end() ? hdf5_name : it->second;
@@ -29,7 +32,8 @@ struct Block {
     std::string bytes;
 };
 
-template <class T> std::string raw(const T *data, std::size_t count) {
+template <class T>
+std::string raw(const T *data, std::size_t count) {
     const std::uint64_t size = sizeof(T) * count;
     std::string out(sizeof size + size, '\0');
     std::memcpy(out.data(), &size, sizeof size);
@@ -51,14 +55,17 @@ void write_snapshot_vtu(const std::filesystem::path &file, const Snapshot &s) {
         appended += bytes;
     };
     std::string pd = "<PointData>\n";
-    for (const auto &f : s.fields) add(pd, "Float64", vtk_name(f.hdf5_name), 1, raw(f.values.data(), n));
+    for (const auto &f : s.fields)
+        add(pd, "Float64", vtk_name(f.hdf5_name), 1, raw(f.values.data(), n));
     if (!s.velocities.empty())
-        add(pd, "Float64", "Velocity", 3, raw(s.velocities.empty() ? nullptr : s.velocities[0].data(), 3 * n));
+        add(pd, "Float64", "Velocity", 3,
+            raw(s.velocities.empty() ? nullptr : s.velocities[0].data(), 3 * n));
     std::vector<std::int64_t> ids(s.ids.begin(), s.ids.end());
     add(pd, "Int64", "ParticleID", 1, raw(ids.data(), n));
     pd += "</PointData>\n";
     std::string pts = "<Points>\n";
-    add(pts, "Float64", "Coordinates", 3, raw(s.coordinates.empty() ? nullptr : s.coordinates[0].data(), 3 * n));
+    add(pts, "Float64", "Coordinates", 3,
+        raw(s.coordinates.empty() ? nullptr : s.coordinates[0].data(), 3 * n));
     pts += "</Points>\n";
     std::vector<std::int64_t> conn(n), offs(n);
     std::vector<std::uint8_t> types(n, 1); // VTK_VERTEX
@@ -89,8 +96,8 @@ void write_pvd(const std::filesystem::path &file,
     std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
                        "<Collection>\n";
     for (const auto &[t, name] : entries)
-        text += fmt::format("<DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t,
-                            name);
+        text += fmt::format("<DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
+                            t, name);
     text += "</Collection>\n</VTKFile>\n";
     write_text_atomically(file, text);
 }

@@ -80,8 +80,9 @@ ConvergenceStudy run_convergence(const std::filesystem::path &case_file,
         if (k == 0) {
             study.case_name = run.config.name();
             const auto c = run.config.resolved_real("particles.count");
-            if (!c) throw InputError(fmt::format("{}: the case has no particles.count to refine",
-                                                 case_file.string()));
+            if (!c)
+                throw InputError(fmt::format("{}: the case has no particles.count to refine",
+                                             case_file.string()));
             count0 = *c;
             dt0 = run.config.resolved_real("time.dt");
         }
@@ -116,9 +117,12 @@ std::string format_table(const Table &t) {
         for (std::size_t c = 0; c < t.names.size(); ++c) {
             const Real v = t.columns[c][r];
             std::string s;
-            if (std::isnan(v)) s = "-";
-            else if (v == std::floor(v) && std::abs(v) < 1e9) s = fmt::format("{}", (long long)v);
-            else s = fmt::format("{:.4g}", v);
+            if (std::isnan(v))
+                s = "-";
+            else if (v == std::floor(v) && std::abs(v) < 1e9)
+                s = fmt::format("{}", (long long)v);
+            else
+                s = fmt::format("{:.4g}", v);
             width[c] = std::max(width[c], s.size());
             cells[r].push_back(s);
         }

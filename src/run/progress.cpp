@@ -40,9 +40,8 @@ void Progress::draw(Real t, std::size_t steps, bool final) {
         m_t1 > m_t0 ? std::clamp(double((t - m_t0) / (m_t1 - m_t0)), 0.0, 1.0) : 1.0;
     const std::string eta =
         frac > 0 && !final ? format_duration(elapsed * (1 - frac) / frac) : std::string("-");
-    const std::string status =
-        fmt::format("t = {:.6g} / {:.6g}  step {}  elapsed {}  ETA {}", t, m_t1, steps,
-                    format_duration(elapsed), eta);
+    const std::string status = fmt::format("t = {:.6g} / {:.6g}  step {}  elapsed {}  ETA {}", t,
+                                           m_t1, steps, format_duration(elapsed), eta);
     if (m_tty) {
         constexpr int width = 30;
         const int filled = int(frac * width);

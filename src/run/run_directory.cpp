@@ -20,13 +20,23 @@ std::string json_string(const std::string &s) {
     std::string out = "\"";
     for (char c : s) {
         switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\t': out += "\\t"; break;
+        case '"':
+            out += "\\\"";
+            break;
+        case '\\':
+            out += "\\\\";
+            break;
+        case '\n':
+            out += "\\n";
+            break;
+        case '\t':
+            out += "\\t";
+            break;
         default:
-            if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", int(c));
-            else out += c;
+            if (static_cast<unsigned char>(c) < 0x20)
+                out += fmt::format("\\u{:04x}", int(c));
+            else
+                out += c;
         }
     }
     return out + "\"";
@@ -65,7 +75,12 @@ RunDirectory::RunDirectory(fs::path dir, std::string case_name, std::string meth
 
 void RunDirectory::write_snapshot(std::size_t index, const Snapshot &s, std::size_t step) {
     const std::string stem = fmt::format("snapshot_{:04}", index);
-    io::SnapshotInfo info{m_method, m_case, m_resolved, version(), git_revision(), compiler(),
+    io::SnapshotInfo info{m_method,
+                          m_case,
+                          m_resolved,
+                          version(),
+                          git_revision(),
+                          compiler(),
                           static_cast<std::int64_t>(step)};
     io::write_snapshot_hdf5(m_dir / (stem + ".h5"), s, info);
     if (m_csv) io::write_snapshot_csv(m_dir / (stem + ".csv"), s);
@@ -94,15 +109,14 @@ void RunDirectory::add_diagnostics(Real time, std::size_t step, Real dt, std::si
 }
 
 void RunDirectory::flush_diagnostics() {
-    if (!m_diagnostics.names.empty())
-        io::write_table_csv(m_dir / "diagnostics.csv", m_diagnostics);
+    if (!m_diagnostics.names.empty()) io::write_table_csv(m_dir / "diagnostics.csv", m_diagnostics);
 }
 
 void RunDirectory::write_run_json(const RunStatus &st) {
     std::string snaps;
     for (const auto &[i, t] : m_snapshots)
-        snaps += fmt::format("{}{{\"index\": {}, \"time\": {:.17g}}}", snaps.empty() ? "" : ", ",
-                             i, t);
+        snaps +=
+            fmt::format("{}{{\"index\": {}, \"time\": {:.17g}}}", snaps.empty() ? "" : ", ", i, t);
     const std::string text = fmt::format(
         "{{\n  \"program\": \"particula\",\n  \"version\": {},\n  \"git_revision\": {},\n"
         "  \"compiler\": {},\n  \"case\": {},\n  \"method\": {},\n  \"threads\": {},\n"

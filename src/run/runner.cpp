@@ -44,7 +44,8 @@ PreparedRun prepare(io::Config config) {
                      "output times must increase");
     if (times.empty() || std::abs(times.back() - run.t_end) > 1e-12 * run.t_end)
         times.push_back(run.t_end);
-    else times.back() = run.t_end;
+    else
+        times.back() = run.t_end;
     run.output_times = times;
     run.output_initial = cfg.boolean("output.initial", true);
     run.diagnostics_every = cfg.integer("output.diagnostics_every", 0, io::Bounds::non_negative());
@@ -76,8 +77,8 @@ namespace {
 void check_totals(const std::vector<Total> &totals, Real t, std::size_t step) {
     for (const auto &[name, value] : totals)
         if (!std::isfinite(value))
-            throw RunError(fmt::format("total {} is {} at step {}, t = {:.17g}", name, value,
-                                       step, t));
+            throw RunError(
+                fmt::format("total {} is {} at step {}, t = {:.17g}", name, value, step, t));
 }
 
 } // namespace
@@ -115,8 +116,10 @@ RunSummary execute(PreparedRun &run, const RunOptions &options) {
 
     Progress progress(run.config.name(), sim.time(), run.t_end, options.progress);
     try {
-        if (run.output_initial) output();
-        else ++index;
+        if (run.output_initial)
+            output();
+        else
+            ++index;
         for (const Real target : run.output_times) {
             while (sim.time() < target) {
                 if (options.stop && options.stop->load()) {
@@ -127,10 +130,12 @@ RunSummary execute(PreparedRun &run, const RunOptions &options) {
                 last_dt = sim.step(target);
                 ++summary.steps;
                 if (!(sim.time() > before))
-                    throw RunError(fmt::format("the method made no progress at step {}, t = {:.17g}",
-                                               summary.steps, before));
+                    throw RunError(
+                        fmt::format("the method made no progress at step {}, t = {:.17g}",
+                                    summary.steps, before));
                 if (dir && run.diagnostics_every > 0 &&
-                    summary.steps % std::size_t(run.diagnostics_every) == 0 && sim.time() < target) {
+                    summary.steps % std::size_t(run.diagnostics_every) == 0 &&
+                    sim.time() < target) {
                     auto totals = sim.totals();
                     check_totals(totals, sim.time(), summary.steps);
                     dir->add_diagnostics(sim.time(), summary.steps, last_dt, sim.particle_count(),

@@ -28,8 +28,12 @@ struct Bounds {
 
     static Bounds any() { return {}; }
     static Bounds positive() { return {0, std::numeric_limits<Real>::infinity(), true, false}; }
-    static Bounds non_negative() { return {0, std::numeric_limits<Real>::infinity(), false, false}; }
-    static Bounds at_least(Real v) { return {v, std::numeric_limits<Real>::infinity(), false, false}; }
+    static Bounds non_negative() {
+        return {0, std::numeric_limits<Real>::infinity(), false, false};
+    }
+    static Bounds at_least(Real v) {
+        return {v, std::numeric_limits<Real>::infinity(), false, false};
+    }
     static Bounds above(Real v) { return {v, std::numeric_limits<Real>::infinity(), true, false}; }
     static Bounds between(Real a, Real b) { return {a, b, false, false}; }
     bool contains(Real v) const;
@@ -57,8 +61,7 @@ public:
 
     // Typed getters.  `key` is dotted ("time.end", "initial.left.rho").  Without a default the
     // key is required.  Reals accept integers and constant expressions ("2*pi").
-    Real real(std::string_view key, std::optional<Real> def = std::nullopt,
-              Bounds bounds = {});
+    Real real(std::string_view key, std::optional<Real> def = std::nullopt, Bounds bounds = {});
     std::int64_t integer(std::string_view key, std::optional<std::int64_t> def = std::nullopt,
                          Bounds bounds = {});
     bool boolean(std::string_view key, std::optional<bool> def = std::nullopt);
@@ -66,7 +69,8 @@ public:
     /// A string that must be one of `allowed`.
     std::string choice(std::string_view key, const std::vector<std::string> &allowed,
                        std::optional<std::string> def = std::nullopt);
-    std::vector<Real> reals(std::string_view key, std::optional<std::vector<Real>> def = std::nullopt,
+    std::vector<Real> reals(std::string_view key,
+                            std::optional<std::vector<Real>> def = std::nullopt,
                             Bounds bounds = {});
     /// An expression in the given variables ("sin(x)"); a number is accepted as a constant.
     expr::Expression expression(std::string_view key, const std::vector<std::string> &variables,

@@ -8,7 +8,8 @@ namespace particula::run {
 std::string version();
 std::string git_revision();
 std::string compiler();
-/// Built-in cases: $PARTICULA_CASES_DIR, else the source tree's cases/, else ../share/particula/cases.
+/// Built-in cases: $PARTICULA_CASES_DIR, else the source tree's cases/, else
+/// ../share/particula/cases.
 std::filesystem::path cases_dir();
 /// Plot scripts: $PARTICULA_PYTHON_DIR, else the source tree's python/.
 std::filesystem::path python_dir();

@@ -15,8 +15,8 @@ namespace particula::run {
 
 struct ConvergenceLevel {
     int level = 0;
-    Real particles = 0;            ///< the particles.count of the level
-    std::optional<Real> dt;        ///< time.dt, where the case has it
+    Real particles = 0;     ///< the particles.count of the level
+    std::optional<Real> dt; ///< time.dt, where the case has it
     std::size_t particle_count = 0;
     double wall_seconds = 0;
     std::vector<FieldError> errors; ///< at the final time
@@ -34,9 +34,9 @@ struct ConvergenceStudy {
 };
 
 /// Throws InputError if the case has no exact solution (no errors reported).
-ConvergenceStudy run_convergence(const std::filesystem::path &case_file,
-                                 const std::vector<std::string> &overrides, int levels,
-                                 const std::function<void(const ConvergenceLevel &)> &on_level = {});
+ConvergenceStudy
+run_convergence(const std::filesystem::path &case_file, const std::vector<std::string> &overrides,
+                int levels, const std::function<void(const ConvergenceLevel &)> &on_level = {});
 
 /// A fixed-width text table for the terminal.
 std::string format_table(const Table &t);

@@ -33,7 +33,7 @@ PreparedRun prepare(io::Config config);
 struct RunOptions {
     std::filesystem::path output_dir; ///< empty: write nothing
     bool progress = true;
-    int threads = 0;                          ///< recorded in run.json (0: OpenMP's default)
+    int threads = 0;                         ///< recorded in run.json (0: OpenMP's default)
     const std::atomic<bool> *stop = nullptr; ///< set by a signal handler: stop cleanly
 };
 

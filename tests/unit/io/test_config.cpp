@@ -106,7 +106,8 @@ TEST(Config, OverridesReplaceAndAddKeysAndAreNamedInErrors) {
     EXPECT_EQ(c.string("time.integrator"), "rk2"); // a bare word is a string
     EXPECT_EQ(c.reals("output.times"), (std::vector<double>{0.25}));
     EXPECT_EQ(c.string("new.table.key"), "s");
-    const std::string msg = message_of([&] { c.real("time.end", std::nullopt, Bounds::positive()); });
+    const std::string msg =
+        message_of([&] { c.real("time.end", std::nullopt, Bounds::positive()); });
     EXPECT_NE(msg.find("--set time.end=-1"), std::string::npos) << msg;
     EXPECT_NE(msg.find("> 0"), std::string::npos) << msg;
     EXPECT_THROW(Config::from_string(text, "case.toml", {"novalue"}), InputError);

@@ -61,8 +61,16 @@ private:
 };
 
 run::PreparedRun make_run(const std::string &toml, Real dt, Real fail_at = -1) {
-    run::PreparedRun r{io::Config::from_string(toml, "decay.toml"), std::make_unique<Decay>(4, dt, fail_at),
-                       "decay", "", 1.0, {0.25, 0.5, 1.0}, true, 3, true, false};
+    run::PreparedRun r{io::Config::from_string(toml, "decay.toml"),
+                       std::make_unique<Decay>(4, dt, fail_at),
+                       "decay",
+                       "",
+                       1.0,
+                       {0.25, 0.5, 1.0},
+                       true,
+                       3,
+                       true,
+                       false};
     return r;
 }
 
