@@ -1,7 +1,8 @@
 // SPH loops on a 3D lattice (cubic spline, eta 1.2: about 57 neighbours per particle): cell-list
 // build, density (h-rho solve) and force loops, whole step.  Counters: neighbour interactions
 // per second per core (both loops), particle updates per second per core, the time of each
-// phase, and h_sweeps (Newton sweeps of the h-rho solve per particle and step).  Run with OMP_NUM_THREADS=1 and =2 for the speed-up.
+// phase, and h_sweeps (Newton sweeps of the h-rho solve per particle and step).  Run with
+// OMP_NUM_THREADS=1 and =2 for the speed-up.
 //   build/bench/bench_sph --benchmark_format=json --benchmark_out=bench_sph.json
 #include <benchmark/benchmark.h>
 #include <omp.h>
