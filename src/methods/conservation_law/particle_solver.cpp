@@ -154,11 +154,7 @@ ParticleSolver::ParticleSolver(SolverSettings settings, const std::vector<Real> 
         m_next[m_tail] = m_head;
         m_prev[m_head] = m_tail;
     }
-    for (std::size_t i = m_head;;) {
-        schedule_pair(i);
-        i = m_next[i];
-        if (i == none || i == m_head) break;
-    }
+    for (const std::size_t i : chain_order()) schedule_pair(i);
     schedule_inflow();
 }
 
@@ -272,13 +268,7 @@ Real ParticleSolver::source_step(Real t_stop) {
     if (!(h > 0)) return 0;
     if (t_stop - (m_t + h) < 1e-9 * st.dt) h = t_stop - m_t;
     const flux::Flux &f = st.flux;
-    std::vector<std::size_t> order;
-    order.reserve(m_count);
-    for (std::size_t i = m_head;;) {
-        order.push_back(i);
-        i = m_next[i];
-        if (i == none || i == m_head) break;
-    }
+    const std::vector<std::size_t> order = chain_order();
     std::vector<Real> xn(order.size()), un(order.size());
     for (std::size_t r = 0; r < order.size(); ++r) {
         const std::size_t i = order[r];
@@ -592,6 +582,17 @@ void ParticleSolver::prune_ends() {
     if (changed) schedule_inflow();
 }
 
+std::vector<std::size_t> ParticleSolver::chain_order() const {
+    std::vector<std::size_t> order;
+    order.reserve(m_count);
+    for (std::size_t i = m_head;;) {
+        order.push_back(i);
+        i = m_next[i];
+        if (i == none || i == m_head) break;
+    }
+    return order;
+}
+
 Real ParticleSolver::chain_area() const {
     const flux::Flux &f = m_settings.flux;
     Real s = 0;
@@ -786,13 +787,7 @@ std::vector<Node> ParticleSolver::reconstruction() const {
 
 ParticleSolver::Particles ParticleSolver::particles() const {
     Particles out;
-    std::vector<std::size_t> order;
-    order.reserve(m_count);
-    for (std::size_t i = m_head;;) {
-        order.push_back(i);
-        i = m_next[i];
-        if (i == none || i == m_head) break;
-    }
+    const std::vector<std::size_t> order = chain_order();
     std::vector<Real> hidden(order.size(), 0);
     if (m_settings.shocks == ShockTreatment::track) {
         // Overtaken particles lie above (convex) the reconstructed solution's primitive; a

@@ -112,6 +112,9 @@ public:
     const SolverSettings &settings() const { return m_settings; }
 
 private:
+    /// Particle indices along the chain from the head (once round a periodic ring).
+    std::vector<std::size_t> chain_order() const;
+
     static constexpr std::size_t none = static_cast<std::size_t>(-1);
     enum class EventKind : int { insert = 0, merge = 1, inflow_left = 2, inflow_right = 3 };
     struct Event {
