@@ -7,6 +7,21 @@
 
 namespace particula::sph {
 
+namespace {
+
+/// A radial profile about `centre` on [0, r_max]; the caller sets `at`.
+ExactSolution radial(std::array<Real, 3> centre, Real r_max, ExactSolution::Velocity velocity) {
+    ExactSolution ex;
+    ex.geometry = ExactSolution::Geometry::radial;
+    ex.velocity = velocity;
+    ex.centre = centre;
+    ex.lo = 0;
+    ex.hi = r_max;
+    return ex;
+}
+
+} // namespace
+
 ExactSolution riemann_exact(const Primitive &left, const Primitive &right, Real x0, Real gamma,
                             Real lo, Real hi) {
     ExactSolution ex;
@@ -23,12 +38,7 @@ ExactSolution riemann_exact(const Primitive &left, const Primitive &right, Real 
 
 ExactSolution sedov_exact(int dim, Real energy, Real rho, Real gamma, Real p0,
                           std::array<Real, 3> centre, Real r_max) {
-    ExactSolution ex;
-    ex.geometry = ExactSolution::Geometry::radial;
-    ex.velocity = ExactSolution::Velocity::radial;
-    ex.centre = centre;
-    ex.lo = 0;
-    ex.hi = r_max;
+    ExactSolution ex = radial(centre, r_max, ExactSolution::Velocity::radial);
     if (dim == 3 && gamma >= 7) return ex; // no standard-case solution
     const exact::Sedov solver(dim, gamma, energy, rho, p0);
     ex.at = [solver](Real r, Real t) {
@@ -40,12 +50,7 @@ ExactSolution sedov_exact(int dim, Real energy, Real rho, Real gamma, Real p0,
 
 ExactSolution noh_exact(int dim, Real rho, Real speed, Real gamma, std::array<Real, 3> centre,
                         Real r_max) {
-    ExactSolution ex;
-    ex.geometry = ExactSolution::Geometry::radial;
-    ex.velocity = ExactSolution::Velocity::radial;
-    ex.centre = centre;
-    ex.lo = 0;
-    ex.hi = r_max;
+    ExactSolution ex = radial(centre, r_max, ExactSolution::Velocity::radial);
     ex.at = [=](Real r, Real t) {
         ExactState s;
         const Real rs = Real(0.5) * (gamma - 1) * speed * t;
@@ -66,12 +71,7 @@ ExactSolution noh_exact(int dim, Real rho, Real speed, Real gamma, std::array<Re
 }
 
 ExactSolution gresho_exact(Real rho, Real p_offset, std::array<Real, 3> centre) {
-    ExactSolution ex;
-    ex.geometry = ExactSolution::Geometry::radial;
-    ex.velocity = ExactSolution::Velocity::azimuthal;
-    ex.centre = centre;
-    ex.lo = 0;
-    ex.hi = 0.5;
+    ExactSolution ex = radial(centre, 0.5, ExactSolution::Velocity::azimuthal);
     ex.has_energy = false;
     ex.at = [=](Real r, Real) {
         ExactState s;
