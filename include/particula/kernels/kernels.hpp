@@ -28,6 +28,9 @@ constexpr Real pow_d(Real h) {
 }
 constexpr Real pow4(Real x) { return (x * x) * (x * x); }
 constexpr Real pow5(Real x) { return pow4(x) * x; }
+/// max(x, 0): the truncated powers below are written with it, so that f and df have no branch
+/// and the pair loops vectorise.
+constexpr Real pos(Real x) { return x > 0 ? x : Real(0); }
 
 /// The shared members of every kernel, written once from the kernel's f, df and sigma.
 template <int D, class K>
@@ -62,21 +65,14 @@ struct CubicSpline : detail::KernelBase<D, CubicSpline<D>> {
         else
             return 1 / std::numbers::pi;
     }
+    // As truncated powers: f = (2-q)_+^3 / 4 - (1-q)_+^3, the same polynomials piece by piece.
     static constexpr Real f(Real q) {
-        if (q < 1) return 1 - Real(1.5) * q * q + Real(0.75) * q * q * q;
-        if (q < 2) {
-            const Real t = 2 - q;
-            return Real(0.25) * t * t * t;
-        }
-        return 0;
+        const Real t2 = detail::pos(2 - q), t1 = detail::pos(1 - q);
+        return Real(0.25) * t2 * t2 * t2 - t1 * t1 * t1;
     }
     static constexpr Real df(Real q) {
-        if (q < 1) return q * (-3 + Real(2.25) * q);
-        if (q < 2) {
-            const Real t = 2 - q;
-            return Real(-0.75) * t * t;
-        }
-        return 0;
+        const Real t2 = detail::pos(2 - q), t1 = detail::pos(1 - q);
+        return 3 * t1 * t1 - Real(0.75) * t2 * t2;
     }
 };
 
@@ -95,18 +91,12 @@ struct QuinticSpline : detail::KernelBase<D, QuinticSpline<D>> {
             return 1 / (120 * std::numbers::pi);
     }
     static constexpr Real f(Real q) {
-        if (q >= 3) return 0;
-        Real s = detail::pow5(3 - q);
-        if (q < 2) s -= 6 * detail::pow5(2 - q);
-        if (q < 1) s += 15 * detail::pow5(1 - q);
-        return s;
+        return detail::pow5(detail::pos(3 - q)) - 6 * detail::pow5(detail::pos(2 - q)) +
+               15 * detail::pow5(detail::pos(1 - q));
     }
     static constexpr Real df(Real q) {
-        if (q >= 3) return 0;
-        Real s = detail::pow4(3 - q);
-        if (q < 2) s -= 6 * detail::pow4(2 - q);
-        if (q < 1) s += 15 * detail::pow4(1 - q);
-        return -5 * s;
+        return -5 * (detail::pow4(detail::pos(3 - q)) - 6 * detail::pow4(detail::pos(2 - q)) +
+                     15 * detail::pow4(detail::pos(1 - q)));
     }
 };
 
@@ -128,16 +118,14 @@ struct WendlandC2 : detail::KernelBase<D, WendlandC2<D>> {
             return 21 / (16 * std::numbers::pi);
     }
     static constexpr Real f(Real q) {
-        if (q >= 2) return 0;
-        const Real s = Real(0.5) * q, t = 1 - s;
+        const Real s = Real(0.5) * q, t = detail::pos(1 - s);
         if constexpr (D == 1)
             return t * t * t * (1 + 3 * s);
         else
             return detail::pow4(t) * (1 + 4 * s);
     }
     static constexpr Real df(Real q) {
-        if (q >= 2) return 0;
-        const Real s = Real(0.5) * q, t = 1 - s;
+        const Real s = Real(0.5) * q, t = detail::pos(1 - s);
         if constexpr (D == 1)
             return -6 * s * t * t;
         else
@@ -160,16 +148,14 @@ struct WendlandC4 : detail::KernelBase<D, WendlandC4<D>> {
             return 495 / (256 * std::numbers::pi);
     }
     static constexpr Real f(Real q) {
-        if (q >= 2) return 0;
-        const Real s = Real(0.5) * q, t = 1 - s;
+        const Real s = Real(0.5) * q, t = detail::pos(1 - s);
         if constexpr (D == 1)
             return detail::pow5(t) * (1 + s * (5 + 8 * s));
         else
             return detail::pow5(t) * t * (1 + s * (6 + Real(35) / 3 * s));
     }
     static constexpr Real df(Real q) {
-        if (q >= 2) return 0;
-        const Real s = Real(0.5) * q, t = 1 - s;
+        const Real s = Real(0.5) * q, t = detail::pos(1 - s);
         if constexpr (D == 1)
             return -7 * s * (1 + 4 * s) * detail::pow4(t);
         else
@@ -192,8 +178,7 @@ struct WendlandC6 : detail::KernelBase<D, WendlandC6<D>> {
             return 1365 / (512 * std::numbers::pi);
     }
     static constexpr Real f(Real q) {
-        if (q >= 2) return 0;
-        const Real s = Real(0.5) * q, t = 1 - s;
+        const Real s = Real(0.5) * q, t = detail::pos(1 - s);
         const Real t4 = detail::pow4(t);
         if constexpr (D == 1)
             return t4 * t * t * t * (1 + s * (7 + s * (19 + 21 * s)));
@@ -201,8 +186,7 @@ struct WendlandC6 : detail::KernelBase<D, WendlandC6<D>> {
             return t4 * t4 * (1 + s * (8 + s * (25 + 32 * s)));
     }
     static constexpr Real df(Real q) {
-        if (q >= 2) return 0;
-        const Real s = Real(0.5) * q, t = 1 - s;
+        const Real s = Real(0.5) * q, t = detail::pos(1 - s);
         if constexpr (D == 1)
             return -3 * s * (3 + s * (18 + 35 * s)) * detail::pow5(t) * t;
         else

@@ -38,7 +38,7 @@ Settings read_settings(io::Config &cfg, int dim, kernels::KernelKind &kernel) {
             ? Real(1)
             : kernels::with_kernel<1>(kernel, [](auto k) { return decltype(k)::default_eta; });
     s.eta = cfg.real("sph.eta", default_eta, Bounds::between(0.8, 3));
-    s.h_tolerance = cfg.real("sph.h_tolerance", 1e-6, Bounds::between(1e-14, 1e-2));
+    s.h_tolerance = cfg.real("sph.h_tolerance", 1e-4, Bounds::between(1e-14, 1e-2));
     s.h_max_iterations = int(cfg.integer("sph.h_max_iterations", 100, Bounds::between(5, 10000)));
     const std::string eos = cfg.choice("eos.kind", {"ideal", "isothermal"}, "ideal");
     s.eos = eos == "ideal" ? Eos::ideal : Eos::isothermal;

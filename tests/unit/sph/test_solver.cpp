@@ -67,8 +67,10 @@ void check_uniform_at_rest(std::size_t count, Lattice kind) {
         EXPECT_NEAR(rho[i] / rho[0], 1, 1e-12) << i;
         // The summed density of a lattice is close to the nominal one (kernel bias ~1e-2).
         EXPECT_NEAR(rho[i], 2.0, 0.05);
-        // h = eta (m/rho)^(1/D) to the tolerance of the solve.
-        EXPECT_NEAR(h[i] / (s.eta * std::pow(m[i] / rho[i], 1.0 / D)), 1, 10 * s.h_tolerance);
+        // h = eta (m/rho)^(1/D) to the tolerance of the solve: it stops when the next Newton
+        // step would change h by less than h_tolerance (relative), and a Newton step from there
+        // lands within O(tolerance^2) of the root, so |h - h_root|/h < tolerance (+ margin).
+        EXPECT_NEAR(h[i] / (s.eta * std::pow(m[i] / rho[i], 1.0 / D)), 1, 2 * s.h_tolerance);
         for (int a = 0; a < D; ++a) EXPECT_NEAR(sim.acceleration()[i][a], 0, 1e-10);
     }
     sim.step(0.05);

@@ -28,7 +28,7 @@ struct Settings {
     Real gamma = 1.4;
     Real sound_speed = 1;    ///< isothermal EOS only
     Real eta = 1.2;          ///< h = eta (m/rho)^(1/D)
-    Real h_tolerance = 1e-6; ///< relative tolerance of the h-rho solve
+    Real h_tolerance = 1e-4; ///< relative Newton step that ends the h-rho solve
     int h_max_iterations = 100;
     // Artificial viscosity (Monaghan 1997, signal-velocity form).
     Real alpha = 1;          ///< fixed alpha, or alpha_max with a switch

@@ -159,6 +159,9 @@ public:
         m_v_half.resize(m_n);
         m_e_half.resize(m_n);
         const bool evolve_e = m_set.eos == Eos::ideal;
+        // Predicted smoothing lengths, dh/dt = h div v / D (from rho h^D = const), so that the
+        // h-rho solve usually accepts its first guess.
+        const bool predict_h = m_divv.size() == m_n;
         const auto n = static_cast<std::ptrdiff_t>(m_n);
 #pragma omp parallel for schedule(static) if (m_n > parallel_threshold)
         for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
@@ -166,6 +169,7 @@ public:
             m_v_half[i] = m_v[i] + half * m_a[i];
             m_e_half[i] = evolve_e ? m_e[i] + half * m_de[i] : m_e[i];
             m_x[i] += dt * m_v_half[i];
+            if (predict_h) m_h[i] *= std::exp(dt * m_divv[i] / Real(D));
             // Predicted velocity and energy at the end of the step for the velocity-dependent
             // (dissipative) forces.
             m_v[i] = m_v_half[i] + half * m_a[i];
@@ -188,6 +192,59 @@ public:
     }
 
 private:
+    /// What the force loop reads of a neighbour, in one place (two cache lines in 3D) rather
+    /// than in a dozen arrays; with 1/h, sigma/h^(D+1) and p/(Omega rho^2) precomputed.
+    struct PairData {
+        Vec<D> x, v;
+        Real h, inv_h, gnorm, m, rho, pterm, c, visc, p, e;
+    };
+    /// The density loop's candidates of one particle, one array per quantity (per thread).
+    struct Candidates {
+        std::vector<std::uint32_t> j;
+        std::array<std::vector<Real>, D> dx, dv;
+        std::vector<Real> r, inv_r, m;
+        std::size_t n = 0;
+        void clear() { n = 0; }
+        std::size_t size() const { return n; }
+        void grow(std::size_t capacity) {
+            if (capacity <= j.size()) return;
+            capacity = std::max(capacity, 2 * j.size());
+            j.resize(capacity);
+            for (auto &col : dx) col.resize(capacity);
+            for (auto &col : dv) col.resize(capacity);
+            r.resize(capacity);
+            inv_r.resize(capacity);
+            m.resize(capacity);
+        }
+        void push(std::uint32_t index, const Vec<D> &sep, Real r2, Real mass, const Vec<D> &dvel) {
+            if (n == j.size()) grow(n + 64);
+            j[n] = index;
+            for (int a = 0; a < D; ++a) {
+                dx[std::size_t(a)][n] = sep[a];
+                dv[std::size_t(a)][n] = dvel[a];
+            }
+            r[n] = r2;
+            m[n] = mass;
+            ++n;
+        }
+        void push_pair(std::uint32_t index, const Vec<D> &sep, Real r2) {
+            if (n == j.size()) grow(n + 64);
+            j[n] = index;
+            for (int a = 0; a < D; ++a) dx[std::size_t(a)][n] = sep[a];
+            r[n] = r2;
+            ++n;
+        }
+        /// r^2 -> r, and 1/r (0 for the particle itself).
+        void finish() {
+            Real *pr = r.data(), *pinv = inv_r.data();
+#pragma omp simd
+            for (std::size_t k = 0; k < n; ++k) {
+                const Real rk = std::sqrt(pr[k]);
+                pr[k] = rk;
+                pinv[k] = rk > 0 ? 1 / rk : Real(0);
+            }
+        }
+    };
     // --- boundaries -------------------------------------------------------------------
     void apply_boundary(Vec<D> &x, Vec<D> &v, Vec<D> &vh) const {
         for (int a = 0; a < D; ++a) {
@@ -302,6 +359,20 @@ private:
         if (m_e_half.size() == m_n) apply(m_e_half);
     }
 
+    /// Box lengths and half lengths (infinite where not periodic) for the minimum image as
+    /// branch-free selects in the pair loops: the same arithmetic as Box::separation, so the
+    /// same separation bit for bit.
+    std::pair<std::array<Real, D>, std::array<Real, D>> minimum_image() const {
+        std::array<Real, D> period{}, half_period{};
+        for (int a = 0; a < D; ++a) {
+            const auto k = std::size_t(a);
+            period[k] = m_box.length(a);
+            half_period[k] =
+                m_box.periodic[k] ? Real(0.5) * period[k] : std::numeric_limits<Real>::infinity();
+        }
+        return {period, half_period};
+    }
+
     /// The median smoothing length of the real particles.
     Real median_h() const {
         std::vector<Real> hs(m_h.begin(), m_h.begin() + std::ptrdiff_t(m_n));
@@ -334,6 +405,7 @@ private:
         std::size_t failed_at = 0;
         // The final candidate list of each particle is kept (index only) for the force loop.
         m_nb.resize(std::size_t(std::max(1, omp_get_max_threads())));
+        m_scratch.resize(m_nb.size());
         m_nb_thread.resize(m_n);
         m_nb_begin.resize(m_n);
         m_nb_count.resize(m_n);
@@ -359,51 +431,75 @@ private:
             m_vl_radius.assign(m_n, 0);
         }
         const Real skin = m_skin;
+        const auto [period, half_period] = minimum_image();
 #pragma omp parallel reduction(+ : pairs, iterations) if (m_n > parallel_threshold)
         {
             const auto thread = std::size_t(omp_get_thread_num());
             auto &kept = m_nb[thread];
             kept.clear();
             if (rebuild) m_vl[thread].clear();
-            std::vector<Real> cr; // candidate distances
-            std::vector<std::size_t> cj;
-            std::vector<Vec<D>> cdx;
+            // The candidates of one particle, one array per quantity, so that the sweeps over
+            // them vectorise: index, separation x_i - x_j, r^2 then r, 1/r, m_j, v_j - v_i.
+            auto &c = m_scratch[thread];
 #pragma omp for schedule(dynamic, 64)
             for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
                 const auto i = std::size_t(ii);
                 Real h = m_h[i];
                 const Real mi = m_m[i];
+                const Vec<D> xi = m_x[i], vi = m_v[i];
                 Real h_lo = 0, h_hi = std::numeric_limits<Real>::infinity();
                 Real gather_h = 0;
                 Real gather_radius = 0;
                 bool converged = false;
-                Real rho_s = 0, dwdh_sum = 0;
+                Real rho_s = 0, dwdh_sum = 0, divv = 0;
+                std::array<Real, 3> curl{0, 0, 0};
+                std::size_t count = 0, pairs_here = 0;
                 for (int it = 0; it < m_set.h_max_iterations; ++it) {
                     if (support * h > support * gather_h) {
                         // Gather the candidates once for a range of h.
                         gather_h = std::min(Real(1.1) * h, search_h);
                         if (h > gather_h) h = gather_h;
-                        cr.clear();
-                        cj.clear();
-                        cdx.clear();
+                        c.clear();
                         gather_radius = std::min(support * gather_h, radius_cap);
                         const Real r2_gather = gather_radius * gather_radius;
                         auto take = [&](std::size_t j, const Vec<D> &dx, Real r2) {
-                            cj.push_back(j);
-                            cdx.push_back(dx);
-                            cr.push_back(std::sqrt(r2));
+                            c.push(std::uint32_t(j), dx, r2, m_m[j], m_v[j] - vi);
                         };
                         if (use_verlet &&
                             (gather_radius + 2 * max_disp) * (1 + Real(1e-12)) <= m_vl_radius[i]) {
                             // Every particle now within the gather radius is in the list.
+                            // Written without a branch on the distance (a coin flip near
+                            // the gather radius): every entry is stored, the count advances
+                            // only for those inside; then their masses and velocities.
                             const std::uint32_t *list = m_vl[m_vl_thread[i]].data() + m_vl_begin[i];
-                            const std::uint32_t count = m_vl_count[i];
-                            const Vec<D> xi = m_x[i];
-                            for (std::uint32_t k = 0; k < count; ++k) {
-                                const std::size_t j = list[k];
-                                const Vec<D> dx = m_box.separation(xi, m_x[j]);
-                                const Real r2 = norm2(dx);
-                                if (r2 < r2_gather) take(j, dx, r2);
+                            const std::uint32_t list_count = m_vl_count[i];
+                            c.grow(list_count);
+                            std::uint32_t *cj = c.j.data();
+                            Real *cr = c.r.data();
+                            std::size_t inside = 0;
+                            for (std::uint32_t k = 0; k < list_count; ++k) {
+                                const std::uint32_t j = list[k];
+                                const Vec<D> &xj = m_x[j];
+                                Real r2 = 0;
+                                for (int a = 0; a < D; ++a) {
+                                    const auto ax = std::size_t(a);
+                                    Real d = xi[a] - xj[a];
+                                    d = d > half_period[ax] ? d - period[ax] : d;
+                                    d = d < -half_period[ax] ? d + period[ax] : d;
+                                    c.dx[ax][inside] = d;
+                                    r2 += d * d;
+                                }
+                                cj[inside] = j;
+                                cr[inside] = r2;
+                                inside += r2 < r2_gather ? 1u : 0u;
+                            }
+                            c.n = inside;
+                            Real *cm = c.m.data();
+                            for (std::size_t k = 0; k < inside; ++k) {
+                                const std::size_t j = cj[k];
+                                cm[k] = m_m[j];
+                                for (int a = 0; a < D; ++a)
+                                    c.dv[std::size_t(a)][k] = m_v[j][a] - vi[a];
                             }
                         } else if (rebuild) {
                             auto &vl = m_vl[thread];
@@ -411,31 +507,63 @@ private:
                             m_vl_begin[i] = vl.size();
                             m_vl_radius[i] = gather_radius + skin;
                             m_search.for_each_neighbour(
-                                m_x[i], gather_radius + skin,
+                                xi, gather_radius + skin,
                                 [&](std::size_t j, const Vec<D> &dx, Real r2) {
                                     vl.push_back(std::uint32_t(j));
                                     if (r2 < r2_gather) take(j, dx, r2);
                                 });
                             m_vl_count[i] = std::uint32_t(vl.size() - m_vl_begin[i]);
                         } else {
-                            m_search.for_each_neighbour(m_x[i], gather_radius, take);
+                            m_search.for_each_neighbour(xi, gather_radius, take);
                         }
+                        c.finish();
                     }
                     ++iterations;
-                    // W and dW/dh share f(q): sigma f / h^D and -sigma (D f + q f') / h^(D+1).
-                    Real sf = 0, sdf = 0;
+                    // One sweep gives W and dW/dh, which share f(q) (sigma f / h^D and
+                    // -sigma (D f + q f') / h^(D+1)), and div v and curl v at this h: when this
+                    // h is accepted, no second sweep is needed.
                     const Real inv_h = 1 / h;
-                    for (std::size_t k = 0; k < cr.size(); ++k) {
-                        const Real mj = m_m[cj[k]];
+                    const Real q_max = support;
+                    Real sf = 0, sdf = 0, sdv = 0, sc0 = 0, sc1 = 0, sc2 = 0;
+                    std::size_t inside = 0;
+                    count = c.size();
+                    const Real *cr = c.r.data(), *cinv = c.inv_r.data(), *cm = c.m.data();
+                    const Real *dx0 = c.dx[0].data(), *dv0 = c.dv[0].data();
+                    const Real *dx1 = D > 1 ? c.dx[1].data() : dx0,
+                               *dv1 = D > 1 ? c.dv[1].data() : dv0;
+                    const Real *dx2 = D > 2 ? c.dx[2].data() : dx0,
+                               *dv2 = D > 2 ? c.dv[2].data() : dv0;
+#pragma omp simd reduction(+ : sf, sdf, sdv, sc0, sc1, sc2, inside)
+                    for (std::size_t k = 0; k < count; ++k) {
+                        const Real mj = cm[k];
                         const Real q = cr[k] * inv_h;
                         const Real f = K::f(q);
+                        const Real df = K::df(q);
                         sf += mj * f;
-                        sdf += mj * (Real(D) * f + q * K::df(q));
+                        sdf += mj * (Real(D) * f + q * df);
+                        inside += q < q_max ? 1u : 0u;
+                        // v_j - v_i against x_i - x_j, times m_j W'(r)/r (without sigma/h^(D+1)).
+                        const Real g = df * mj * cinv[k];
+                        if constexpr (D == 1) {
+                            sdv += g * dv0[k] * dx0[k];
+                        } else if constexpr (D == 2) {
+                            sdv += g * (dv0[k] * dx0[k] + dv1[k] * dx1[k]);
+                            sc2 += g * (dv0[k] * dx1[k] - dv1[k] * dx0[k]);
+                        } else {
+                            sdv += g * (dv0[k] * dx0[k] + dv1[k] * dx1[k] + dv2[k] * dx2[k]);
+                            sc0 += g * (dv1[k] * dx2[k] - dv2[k] * dx1[k]);
+                            sc1 += g * (dv2[k] * dx0[k] - dv0[k] * dx2[k]);
+                            sc2 += g * (dv0[k] * dx1[k] - dv1[k] * dx0[k]);
+                        }
                     }
                     Real inv_hd = inv_h;
                     for (int a = 1; a < D; ++a) inv_hd *= inv_h;
                     rho_s = K::sigma() * sf * inv_hd;
                     dwdh_sum = -K::sigma() * sdf * inv_hd * inv_h;
+                    const Real gnorm = K::sigma() * inv_hd * inv_h;
+                    divv = sdv * gnorm;
+                    curl = {sc0 * gnorm, sc1 * gnorm, sc2 * gnorm};
+                    pairs_here = inside;
                     const Real rho_h = mi * std::pow(m_set.eta / h, Real(D));
                     const Real f = rho_s - rho_h;
                     const Real fp = dwdh_sum + Real(D) * rho_h / h;
@@ -456,6 +584,7 @@ private:
                     if (h_new >= search_h && h >= search_h) break; // hit the search cap
                     h = h_new;
                 }
+                pairs += pairs_here;
                 if (!converged && h < search_h) {
 #pragma omp critical(sph_h_failed)
                     {
@@ -467,34 +596,12 @@ private:
                 m_rho[i] = rho_s;
                 m_nb_thread[i] = std::uint32_t(thread);
                 m_nb_begin[i] = kept.size();
-                m_nb_count[i] = std::uint32_t(cj.size());
+                m_nb_count[i] = std::uint32_t(count);
                 m_nb_radius[i] = gather_radius;
-                for (std::size_t j : cj) kept.push_back(std::uint32_t(j));
+                kept.insert(kept.end(), c.j.begin(), c.j.begin() + std::ptrdiff_t(count));
                 // Omega = 1 - (dh/drho) sum m_j dW/dh with dh/drho = -h/(D rho).
                 m_omega[i] =
                     m_set.scheme == Scheme::gradh ? 1 + h / (Real(D) * rho_s) * dwdh_sum : Real(1);
-                // Velocity divergence and curl at the converged h.
-                Real divv = 0;
-                std::array<Real, 3> curl{0, 0, 0};
-                const Vec<D> vi = m_v[i];
-                const Real inv_h = 1 / h;
-                const Real gnorm = K::sigma() * pow_d(inv_h) * inv_h;
-                const Real r_max = support * h;
-                for (std::size_t k = 0; k < cr.size(); ++k) {
-                    if (cr[k] >= r_max) continue;
-                    ++pairs;
-                    const std::size_t j = cj[k];
-                    const Real g = cr[k] > 0 ? K::df(cr[k] * inv_h) * gnorm / cr[k] * m_m[j] : 0;
-                    const Vec<D> dv = m_v[j] - vi;
-                    divv += g * dot(dv, cdx[k]);
-                    if constexpr (D == 2) {
-                        curl[2] += g * (dv[0] * cdx[k][1] - dv[1] * cdx[k][0]);
-                    } else if constexpr (D == 3) {
-                        curl[0] += g * (dv[1] * cdx[k][2] - dv[2] * cdx[k][1]);
-                        curl[1] += g * (dv[2] * cdx[k][0] - dv[0] * cdx[k][2]);
-                        curl[2] += g * (dv[0] * cdx[k][1] - dv[1] * cdx[k][0]);
-                    }
-                }
                 const Real norm_factor = 1 / (m_omega[i] * rho_s);
                 m_divv[i] = divv * norm_factor;
                 m_curlv[i] = curl_norm<D>(curl) * norm_factor;
@@ -514,6 +621,76 @@ private:
     }
 
     // --- forces ---------------------------------------------------------------------
+    struct PairTotals {
+        Vec<D> acc{};
+        Real de = 0;
+        Real vsig_max = 0;
+    };
+
+    /// The pair terms of particle i over its kept neighbours c (index, x_i - x_j, r, 1/r):
+    /// pressure force and p dV work, Monaghan viscosity with its heating, Price (2008)
+    /// conductivity, and the largest signal velocity.  One pass without branches over arrays,
+    /// so that it vectorises.
+    template <bool GradH>
+    PairTotals pair_sums(const PairData &di, const Candidates &c, Real beta, Real alpha_u) const {
+        const PairData *pd = m_pair.data();
+        const std::uint32_t *cj = c.j.data();
+        const Real *cr = c.r.data(), *cinv = c.inv_r.data();
+        const Real *dx0 = c.dx[0].data();
+        const Real *dx1 = D > 1 ? c.dx[1].data() : dx0;
+        const Real *dx2 = D > 2 ? c.dx[2].data() : dx0;
+        const std::size_t count = c.size();
+        const Real inv_hi = di.inv_h, gnorm_i = di.gnorm, rhoi = di.rho, ci = di.c;
+        const Real pi_term = di.pterm, vci = di.visc, pi = di.p, ei = di.e;
+        Real a0 = 0, a1 = 0, a2 = 0, de_press = 0, de_diss = 0;
+        Real vsig_max = 2 * ci;
+#pragma omp simd reduction(+ : a0, a1, a2, de_press, de_diss) reduction(max : vsig_max)
+        for (std::size_t k = 0; k < count; ++k) {
+            const PairData &pj = pd[cj[k]];
+            const Real r = cr[k], inv_r = cinv[k];
+            const Real gi = K::df(r * inv_hi) * gnorm_i * inv_r;
+            const Real gj = K::df(r * pj.inv_h) * pj.gnorm * inv_r;
+            const Real mj = pj.m;
+            const Real dv0 = di.v[0] - pj.v[0];
+            Real dv1 = 0, dv2 = 0;
+            if constexpr (D > 1) dv1 = di.v[1] - pj.v[1];
+            if constexpr (D > 2) dv2 = di.v[2] - pj.v[2];
+            Real vdx = dv0 * dx0[k];
+            if constexpr (D > 1) vdx += dv1 * dx1[k];
+            if constexpr (D > 2) vdx += dv2 * dx2[k];
+            const Real gbar = Real(0.5) * (gi + gj);
+            Real fp;
+            if constexpr (GradH) {
+                fp = mj * (pi_term * gi + pj.pterm * gj);
+                de_press += mj * pi_term * gi * vdx;
+            } else {
+                fp = mj * (pi_term + pj.pterm) * gbar;
+                de_press += mj * pj.pterm * gbar * vdx;
+            }
+            const Real inv_rhobar = 2 / (rhoi + pj.rho);
+            // For receding pairs mu = 0 and the viscous terms vanish: no branch.
+            const Real mu = std::min(vdx * inv_r, Real(0));
+            const Real vsig = ci + pj.c - beta * mu;
+            vsig_max = std::max(vsig_max, vsig);
+            const Real alpha_ij = Real(0.5) * (vci + pj.visc);
+            const Real fv = -Real(0.5) * alpha_ij * vsig * mu * inv_rhobar * mj * gbar;
+            de_diss += Real(0.5) * fv * vdx;
+            const Real vsig_u = std::sqrt(std::abs(pi - pj.p) * inv_rhobar);
+            de_diss += alpha_u * mj * vsig_u * (ei - pj.e) * inv_rhobar * gbar * r;
+            const Real f = fp + fv;
+            a0 -= f * dx0[k];
+            if constexpr (D > 1) a1 -= f * dx1[k];
+            if constexpr (D > 2) a2 -= f * dx2[k];
+        }
+        PairTotals t;
+        t.acc[0] = a0;
+        if constexpr (D > 1) t.acc[1] = a1;
+        if constexpr (D > 2) t.acc[2] = a2;
+        t.de = de_press + de_diss;
+        t.vsig_max = vsig_max;
+        return t;
+    }
+
     void compute_forces(Real dt) {
         const Real support = K::support;
         m_stats.ghost_passes = 0;
@@ -633,99 +810,80 @@ private:
         const double t_force = omp_get_wtime();
         const auto n = static_cast<std::ptrdiff_t>(m_n);
         Real dt_min = std::numeric_limits<Real>::infinity();
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs) reduction(min : dt_min) if (m_n > parallel_threshold)
-        for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
-            const auto i = std::size_t(ii);
-            const Vec<D> xi = m_x[i], vi = m_v[i];
-            const Real hi = m_h[i], rhoi = m_rho[i], pi = m_p[i], ci = m_c[i], ei = m_e[i];
-            const Real vci = m_visc[i];
-            const Real pi_term = m_pair[i].pterm;
-            const Real inv_hi = m_pair[i].inv_h, gnorm_i = m_pair[i].gnorm;
-            Vec<D> acc{};
-            Real de_press = 0, de_diss = 0;
-            Real vsig_max = 2 * ci;
-            std::size_t local_pairs = 0;
-            auto interact = [&](std::size_t j, const Vec<D> &dx, Real r2) {
-                const Real r = std::sqrt(r2);
-                ++local_pairs;
-                const Real inv_r = r > 0 ? 1 / r : Real(0);
-                const Real gi = K::df(r * inv_hi) * gnorm_i * inv_r;
-                const PairData &pj = m_pair[j];
-                const Real gj = K::df(r * pj.inv_h) * pj.gnorm * inv_r;
-                const Real mj = pj.m;
-                const Real rhoj = pj.rho;
-                const Vec<D> dv = vi - pj.v;
-                const Real vdx = dot(dv, dx);
-                const Real pj_term = pj.pterm;
-                const Real gbar = Real(0.5) * (gi + gj);
-                if (gradh) {
-                    acc -= (mj * (pi_term * gi + pj_term * gj)) * dx;
-                    de_press += mj * pi_term * gi * vdx;
-                } else {
-                    acc -= (mj * (pi_term + pj_term) * gbar) * dx;
-                    de_press += mj * pj_term * gbar * vdx;
-                }
-                const Real inv_rhobar = 2 / (rhoi + rhoj);
-                const Real w = vdx * inv_r;
-                const Real mu = std::min(w, Real(0));
-                const Real vsig = ci + pj.c - beta * mu;
-                vsig_max = std::max(vsig_max, vsig);
-                {
-                    // No branch on mu < 0 (a coin flip for the predictor): for receding pairs
-                    // mu = 0 and the terms are zero.
-                    const Real alpha_ij = Real(0.5) * (vci + pj.visc);
-                    const Real visc = -Real(0.5) * alpha_ij * vsig * mu * inv_rhobar;
-                    acc -= (mj * visc * gbar) * dx;
-                    de_diss += Real(0.5) * mj * visc * gbar * vdx;
-                }
-                if (alpha_u > 0) {
-                    const Real vsig_u = std::sqrt(std::abs(pi - pj.p) * inv_rhobar);
-                    de_diss += alpha_u * mj * vsig_u * (ei - pj.e) * inv_rhobar * gbar * r;
-                }
-            };
-            // Every j with r < support max(h_i, h_j), once: from the main grid those within
-            // support max(h_i, h_big), from the coarse grid the large-h ones beyond that.
-            const Real radius = support * std::max(hi, h_big);
-            auto candidate = [&](std::size_t j, const Vec<D> &dx, Real r2) {
-                if (j == i) return;
-                const Real reach = support * std::max(hi, m_pair[j].h);
-                if (r2 >= reach * reach) return;
-                interact(j, dx, r2);
-            };
-            if (radius <= m_nb_radius[i]) {
-                // The density loop's candidates cover the radius: the same particles in the
-                // same order as a new query, and Box::separation gives the same dx bit for bit.
-                const std::uint32_t *list = m_nb[m_nb_thread[i]].data() + m_nb_begin[i];
-                const std::uint32_t count = m_nb_count[i];
+        const PairData *pd = m_pair.data();
+        const auto [period, half_period] = minimum_image();
+#pragma omp parallel reduction(+ : pairs) reduction(min : dt_min) if (m_n > parallel_threshold)
+        {
+            auto &c = m_scratch[std::size_t(omp_get_thread_num())];
+#pragma omp for schedule(dynamic, 64)
+            for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+                const auto i = std::size_t(ii);
+                const PairData &di = pd[i];
+                const Real hi = di.h;
+                // Every j with r < support max(h_i, h_j), once: from the main grid those within
+                // support max(h_i, h_big), from the coarse grid the large-h ones beyond that.
+                const Real radius = support * std::max(hi, h_big);
                 const Real r2_max = radius * radius;
-                for (std::uint32_t k = 0; k < count; ++k) {
-                    const std::size_t j = list[k];
-                    const Vec<D> dx = m_box.separation(xi, m_pair[j].x);
-                    const Real r2 = norm2(dx);
-                    if (r2 < r2_max) candidate(j, dx, r2);
-                }
-            } else {
-                m_search.for_each_neighbour(xi, radius, candidate);
-            }
-            if (has_big) {
-                const Real r2_done = radius * radius;
-                m_search_big.for_each_neighbour(xi, big_radius,
-                                                [&](std::size_t k, const Vec<D> &dx, Real r2) {
-                                                    const std::size_t j = m_big_index[k];
-                                                    if (j == i || r2 < r2_done) return;
-                                                    const Real reach = support * m_h[j];
-                                                    if (r2 >= reach * reach) return;
-                                                    interact(j, dx, r2);
+                c.clear();
+                auto keep = [&](std::size_t j, const Vec<D> &dx, Real r2) {
+                    if (j == i) return;
+                    const Real reach = support * std::max(hi, pd[j].h);
+                    if (r2 >= reach * reach) return;
+                    c.push_pair(std::uint32_t(j), dx, r2);
+                };
+                if (radius <= m_nb_radius[i]) {
+                    // The density loop's candidates cover the radius: the same particles in the
+                    // same order as a new query.  Kept without a branch (the test is a coin flip
+                    // near the edge of the support): every candidate is written, the count
+                    // advances only for those inside.
+                    const std::uint32_t *list = m_nb[m_nb_thread[i]].data() + m_nb_begin[i];
+                    const std::uint32_t count = m_nb_count[i];
+                    c.grow(count);
+                    std::uint32_t *cj = c.j.data();
+                    Real *cr = c.r.data();
+                    std::size_t kept = 0;
+                    for (std::uint32_t k = 0; k < count; ++k) {
+                        const std::uint32_t j = list[k];
+                        const PairData &pj = pd[j];
+                        Real r2 = 0;
+                        for (int a = 0; a < D; ++a) {
+                            const auto ax = std::size_t(a);
+                            Real d = di.x[a] - pj.x[a];
+                            d = d > half_period[ax] ? d - period[ax] : d;
+                            d = d < -half_period[ax] ? d + period[ax] : d;
+                            c.dx[ax][kept] = d;
+                            r2 += d * d;
+                        }
+                        const Real reach = support * std::max(hi, pj.h);
+                        cj[kept] = j;
+                        cr[kept] = r2;
+                        kept += (r2 < r2_max) & (r2 < reach * reach) & (j != i);
+                    }
+                    c.n = kept;
+                } else {
+                    m_search.for_each_neighbour(di.x, radius,
+                                                [&](std::size_t j, const Vec<D> &dx, Real r2) {
+                                                    if (r2 < r2_max) keep(j, dx, r2);
                                                 });
+                }
+                if (has_big)
+                    m_search_big.for_each_neighbour(di.x, big_radius,
+                                                    [&](std::size_t k, const Vec<D> &dx, Real r2) {
+                                                        if (r2 < r2_max) return; // found above
+                                                        keep(m_big_index[k], dx, r2);
+                                                    });
+                c.finish();
+                pairs += c.size();
+                const PairTotals t = gradh ? pair_sums<true>(di, c, beta, alpha_u)
+                                           : pair_sums<false>(di, c, beta, alpha_u);
+                m_a[i] = t.acc;
+                m_de[i] = t.de;
+                m_vsig[i] = t.vsig_max;
+                Real dti = m_set.cfl * hi / t.vsig_max;
+                const Real amag = norm(t.acc);
+                if (amag > 0) dti = std::min(dti, m_set.force_factor * std::sqrt(hi / amag));
+                dt_min = std::min(dt_min, dti);
             }
-            pairs += local_pairs;
-            m_a[i] = acc;
-            m_de[i] = de_press + de_diss;
-            m_vsig[i] = vsig_max;
-            Real dti = m_set.cfl * hi / vsig_max;
-            const Real amag = norm(acc);
-            if (amag > 0) dti = std::min(dti, m_set.force_factor * std::sqrt(hi / amag));
-            dt_min = std::min(dt_min, dti);
         }
         m_stats.force_pairs = pairs;
         m_stats.force_seconds = omp_get_wtime() - t_force;
@@ -792,13 +950,8 @@ private:
     std::vector<Real> m_divv, m_curlv, m_divv_old, m_alpha, m_balsara, m_visc;
     std::vector<ParticleId> m_id;
     std::vector<std::size_t> m_source;
-    /// What the force loop reads of a neighbour, in one place (two cache lines in 3D) rather
-    /// than in a dozen arrays; with 1/h, sigma/h^(D+1) and p/(Omega rho^2) precomputed.
-    struct PairData {
-        Vec<D> x, v;
-        Real h, inv_h, gnorm, m, rho, pterm, c, visc, p, e;
-    };
     std::vector<PairData> m_pair;
+    std::vector<Candidates> m_scratch;
     // Candidate lists of the last density loop: per thread, and per particle where it lies.
     std::vector<std::vector<std::uint32_t>> m_nb;
     std::vector<std::uint32_t> m_nb_thread, m_nb_count;
