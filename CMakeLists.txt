@@ -13,6 +13,18 @@ endif()
 option(PARTICULA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PARTICULA_BUILD_BENCH "Build the Google Benchmark programs in bench/" OFF)
 option(PARTICULA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Like SWIFT's and GROMACS's builds, the SPH engine is compiled for the CPU it is built on by
+# default (its pair loops are written to vectorise: AVX2/AVX-512 instead of SSE2).  OFF gives a
+# binary for any x86-64.  Only the SPH targets take the flag (PARTICULA_NATIVE_FLAGS).
+option(PARTICULA_NATIVE "Compile the SPH engine for the host CPU (-march=native)" ON)
+set(PARTICULA_NATIVE_FLAGS "")
+if(PARTICULA_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native PARTICULA_HAS_MARCH_NATIVE)
+  if(PARTICULA_HAS_MARCH_NATIVE)
+    set(PARTICULA_NATIVE_FLAGS -march=native)
+  endif()
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(particula_module)

@@ -26,3 +26,6 @@ particula_add_bench(bench_conservation_law DEPENDS particula::conservation_law p
 particula_add_bench(bench_mls DEPENDS particula::mls)
 particula_add_bench(bench_shallow_water DEPENDS particula::shallow_water particula::exact)
 particula_add_bench(bench_sph DEPENDS particula::sph OpenMP::OpenMP_CXX)
+if(TARGET bench_sph)
+  target_compile_options(bench_sph PRIVATE ${PARTICULA_NATIVE_FLAGS})
+endif()

@@ -39,7 +39,7 @@ void BM_SphStep(benchmark::State &state) {
     s.eta = 1.2;
     Sim sim(lattice_box(n), s);
     double search = 0, density = 0, force = 0;
-    std::size_t pairs = 0, steps = 0, iterations = 0;
+    std::size_t pairs = 0, steps = 0, iterations = 0, queries = 0;
     for (auto _ : state) {
         sim.step(1e9);
         const auto &st = sim.stats();
@@ -48,6 +48,7 @@ void BM_SphStep(benchmark::State &state) {
         force += st.force_seconds;
         pairs += st.density_pairs + st.force_pairs;
         iterations += st.h_iterations;
+        queries += st.force_queries;
         ++steps;
     }
     const double threads = omp_get_max_threads();
@@ -56,6 +57,7 @@ void BM_SphStep(benchmark::State &state) {
     state.counters["threads"] = threads;
     state.counters["neighbours"] = double(sim.stats().force_pairs) / particles;
     state.counters["h_sweeps"] = double(iterations) / (particles * double(steps));
+    state.counters["force_queries"] = double(queries) / (particles * double(steps));
     state.counters["search_s"] = search / double(steps);
     state.counters["density_s"] = density / double(steps);
     state.counters["force_s"] = force / double(steps);

@@ -62,6 +62,7 @@ Settings read_settings(io::Config &cfg, int dim, kernels::KernelKind &kernel) {
     s.force_factor = cfg.real("sph.force_factor", 0.25, Bounds::between(0.01, 1));
     s.dt_max = cfg.real("sph.dt_max", 1e30, Bounds::positive());
     s.sort_every = int(cfg.integer("sph.sort_every", 16, Bounds::between(0, 1000000)));
+    s.verlet_skin = cfg.real("sph.verlet_skin", 0.15, Bounds::between(0, 1));
     return s;
 }
 

@@ -2,6 +2,7 @@
 // momentum and energy, independence of the thread count, walls, input checks.
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -167,6 +168,54 @@ TEST(SphSolver, ResultsIndependentOfThreadCount) {
     ASSERT_EQ(one.size(), two.size());
     for (std::size_t i = 0; i < one.size(); ++i)
         for (int a = 0; a < 2; ++a) EXPECT_EQ(one[i][a], two[i][a]) << i;
+}
+
+TEST(SphSolver, VerletListsGiveTheFreshQueryResults) {
+    // The density loop's Verlet lists (reused over steps) against a fresh cell-list query every
+    // step (verlet_skin = 0), on a 3D flow that moves enough to rebuild the lists and re-sort.
+    // The candidates come in another order, so the sums differ by round-off, which the flow
+    // amplifies a little over the steps; a missed neighbour would change the density by
+    // m W ~ 1e-3 of it.
+    auto run = [](Real skin, int &reused, int &rebuilt) {
+        Settings s;
+        s.verlet_skin = skin;
+        s.sort_every = 8;
+        CubicSolver<3> sim(random_flow<3>(12, Lattice::cubic, 11), s); // 1728 > threshold
+        reused = rebuilt = 0;
+        for (int k = 0; k < 24; ++k) {
+            sim.step(1.0);
+            reused += sim.stats().lists_reused ? 1 : 0;
+            rebuilt += sim.stats().lists_rebuilt ? 1 : 0;
+        }
+        // In the order of the particle ids (a re-sort may order two runs differently).
+        std::vector<Vec<3>> x(sim.size()), v(sim.size());
+        std::vector<Real> rho(sim.size());
+        for (std::size_t i = 0; i < sim.size(); ++i) {
+            const auto k = std::size_t(sim.ids()[i] - 1);
+            x[k] = sim.x()[i];
+            v[k] = sim.v()[i];
+            rho[k] = sim.rho()[i];
+        }
+        return std::make_tuple(x, v, rho);
+    };
+    int reused = 0, rebuilt = 0, reused_fresh = 0, rebuilt_fresh = 0;
+    const auto [x1, v1, rho1] = run(0.15, reused, rebuilt);
+    const auto [x0, v0, rho0] = run(0.0, reused_fresh, rebuilt_fresh);
+    EXPECT_GT(reused, 12); // most steps walk the lists...
+    EXPECT_GE(rebuilt, 3); // ...rebuilt after each re-sort and when the skin is used up
+    EXPECT_EQ(reused_fresh + rebuilt_fresh, 0);
+    ASSERT_EQ(x1.size(), x0.size());
+    Real dx = 0, dv = 0, drho = 0;
+    const Box<3> box = unit_box<3>();
+    for (std::size_t i = 0; i < x1.size(); ++i) {
+        ASSERT_TRUE(std::isfinite(rho1[i]) && std::isfinite(rho0[i]));
+        dx = std::max(dx, norm(box.separation(x1[i], x0[i])));
+        dv = std::max(dv, norm(v1[i] - v0[i]));
+        drho = std::max(drho, std::abs(rho1[i] / rho0[i] - 1));
+    }
+    EXPECT_LT(drho, 1e-10);
+    EXPECT_LT(dv, 1e-10);
+    EXPECT_LT(dx, 1e-12);
 }
 
 TEST(SphSolver, WallsKeepAUniformStateAtRest) {

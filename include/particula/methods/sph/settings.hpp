@@ -45,6 +45,9 @@ struct Settings {
     Real dt_max = 1e30;
     /// Re-sort particles by cell every this many steps (memory locality); 0 never.
     int sort_every = 16;
+    /// Skin of the density loop's Verlet lists, in kernel supports at the median h; 0 queries
+    /// the cell list afresh every step.
+    Real verlet_skin = 0.15;
 };
 
 /// Initial particle data in D dimensions.

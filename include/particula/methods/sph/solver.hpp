@@ -47,7 +47,10 @@ struct StepStats {
     std::size_t density_pairs = 0;
     std::size_t force_pairs = 0;
     std::size_t h_iterations = 0;
+    std::size_t force_queries = 0; ///< particles whose force loop needed a new cell-list query
     int ghost_passes = 0;
+    bool lists_rebuilt = false; ///< the Verlet lists were built in this step
+    bool lists_reused = false;  ///< the density loop walked Verlet lists built earlier
     double search_seconds = 0;  ///< cell-list builds (and mirror particles)
     double density_seconds = 0; ///< h-rho solve with div v, curl v
     double force_seconds = 0;   ///< pair loop for forces and energy rates
@@ -58,6 +61,8 @@ class Solver {
 public:
     /// Below this many particles the loops run on one thread (the fork costs more).
     static constexpr std::size_t parallel_threshold = 1024;
+    /// The same for the loops with a few operations per particle (kicks, maxima, the EOS).
+    static constexpr std::size_t light_threshold = 16384;
 
     Solver(InitialData<D> init, const Settings &settings)
         : m_set(settings), m_box(init.box), m_boundary(init.boundary) {
@@ -163,7 +168,7 @@ public:
         // h-rho solve usually accepts its first guess.
         const bool predict_h = m_divv.size() == m_n;
         const auto n = static_cast<std::ptrdiff_t>(m_n);
-#pragma omp parallel for schedule(static) if (m_n > parallel_threshold)
+#pragma omp parallel for schedule(static) if (m_n > light_threshold)
         for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
             const auto i = std::size_t(ii);
             m_v_half[i] = m_v[i] + half * m_a[i];
@@ -180,7 +185,7 @@ public:
         ++m_step;
         if (m_set.sort_every > 0 && m_step % m_set.sort_every == 0) m_sort_pending = true;
         compute_forces(dt);
-#pragma omp parallel for schedule(static) if (m_n > parallel_threshold)
+#pragma omp parallel for schedule(static) if (m_n > light_threshold)
         for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
             const auto i = std::size_t(ii);
             m_v[i] = m_v_half[i] + half * m_a[i];
@@ -343,7 +348,9 @@ private:
         auto apply = [&](auto &col) {
             using T = typename std::decay_t<decltype(col)>::value_type;
             std::vector<T> out(m_n);
-            for (std::size_t i = 0; i < m_n; ++i) out[i] = col[perm[i]];
+            const auto n = static_cast<std::ptrdiff_t>(m_n);
+#pragma omp parallel for schedule(static) if (m_n > light_threshold)
+            for (std::ptrdiff_t i = 0; i < n; ++i) out[std::size_t(i)] = col[perm[std::size_t(i)]];
             col.swap(out);
         };
         m_verlet_valid = false; // the lists hold the old indices
@@ -373,17 +380,26 @@ private:
         return {period, half_period};
     }
 
-    /// The median smoothing length of the real particles.
+    /// The median smoothing length of the real particles, from at most 4096 evenly spaced
+    /// ones (it only sizes the cells and picks the large-h particles, so a sample will do).
     Real median_h() const {
-        std::vector<Real> hs(m_h.begin(), m_h.begin() + std::ptrdiff_t(m_n));
-        auto mid = hs.begin() + std::ptrdiff_t(m_n / 2);
+        const std::size_t stride = std::max<std::size_t>(1, m_n / 4096);
+        std::vector<Real> hs;
+        hs.reserve(m_n / stride + 1);
+        for (std::size_t i = 0; i < m_n; i += stride) hs.push_back(m_h[i]);
+        auto mid = hs.begin() + std::ptrdiff_t(hs.size() / 2);
         std::nth_element(hs.begin(), mid, hs.end());
         return *mid;
     }
 
-    Real h_max_real() const {
+    Real h_max_real() const { return max_h(m_n); }
+
+    /// The largest h of the first `count` particles.
+    Real max_h(std::size_t count) const {
         Real hmax = 0;
-        for (std::size_t i = 0; i < m_n; ++i) hmax = std::max(hmax, m_h[i]);
+        const auto n = static_cast<std::ptrdiff_t>(count);
+#pragma omp parallel for schedule(static) reduction(max : hmax) if (count > light_threshold)
+        for (std::ptrdiff_t i = 0; i < n; ++i) hmax = std::max(hmax, m_h[std::size_t(i)]);
         return hmax;
     }
 
@@ -414,16 +430,22 @@ private:
         // m_x_ref, valid while the particles have moved less than the skin allows.  They are
         // rebuilt when half the skin is used up and after a reordering; not used with mirror
         // particles (their set changes every step).
-        const bool no_ghosts = m_x.size() == m_n;
+        const bool no_ghosts = m_x.size() == m_n && m_set.verlet_skin > 0;
         Real max_disp = 0;
-        if (no_ghosts && m_verlet_valid)
-            for (std::size_t i = 0; i < m_n; ++i)
-                max_disp = std::max(max_disp, norm(m_box.separation(m_x[i], m_x_ref[i])));
+        if (no_ghosts && m_verlet_valid) {
+            const auto count = static_cast<std::ptrdiff_t>(m_n);
+#pragma omp parallel for schedule(static) reduction(max : max_disp) if (m_n > light_threshold)
+            for (std::ptrdiff_t i = 0; i < count; ++i) {
+                const auto k = std::size_t(i);
+                max_disp = std::max(max_disp, norm2(m_box.separation(m_x[k], m_x_ref[k])));
+            }
+            max_disp = std::sqrt(max_disp);
+        }
         const bool rebuild = no_ghosts && (!m_verlet_valid || 4 * max_disp > m_skin);
         const bool use_verlet = no_ghosts && m_verlet_valid && !rebuild;
         if (rebuild) {
             max_disp = 0;
-            m_skin = Real(0.15) * support * h_cell;
+            m_skin = m_set.verlet_skin * support * h_cell;
             m_vl.resize(std::max(m_vl.size(), m_nb.size()));
             m_vl_thread.resize(m_n);
             m_vl_begin.resize(m_n);
@@ -431,6 +453,8 @@ private:
             m_vl_radius.assign(m_n, 0);
         }
         const Real skin = m_skin;
+        m_stats.lists_rebuilt = m_stats.lists_rebuilt || rebuild;
+        m_stats.lists_reused = m_stats.lists_reused || use_verlet;
         const auto [period, half_period] = minimum_image();
 #pragma omp parallel reduction(+ : pairs, iterations) if (m_n > parallel_threshold)
         {
@@ -695,6 +719,7 @@ private:
         const Real support = K::support;
         m_stats.ghost_passes = 0;
         m_stats.search_seconds = m_stats.density_seconds = m_stats.force_seconds = 0;
+        m_stats.lists_rebuilt = m_stats.lists_reused = false;
         bool has_walls = false;
         for (auto b : m_boundary) has_walls = has_walls || b == Boundary::wall;
         m_e.resize(m_n);
@@ -744,7 +769,10 @@ private:
         m_e.resize(total);
         m_visc.resize(total);
         m_balsara.resize(m_n);
-        for (std::size_t i = 0; i < m_n; ++i) {
+        const auto n_real = static_cast<std::ptrdiff_t>(m_n);
+#pragma omp parallel for schedule(static) if (m_n > light_threshold)
+        for (std::ptrdiff_t ii = 0; ii < n_real; ++ii) {
+            const auto i = std::size_t(ii);
             m_p[i] = pressure(m_rho[i], m_e[i]);
             m_c[i] = sound_speed(m_rho[i], m_p[i]);
             Real b = 1;
@@ -763,7 +791,7 @@ private:
         // the pressure term p/(Omega rho^2).
         m_pair.resize(total);
         const auto n_total = static_cast<std::ptrdiff_t>(total);
-#pragma omp parallel for schedule(static) if (m_n > parallel_threshold)
+#pragma omp parallel for schedule(static) if (m_n > light_threshold)
         for (std::ptrdiff_t ii = 0; ii < n_total; ++ii) {
             const auto i = std::size_t(ii);
             const Real inv_h = 1 / m_h[i];
@@ -788,7 +816,7 @@ private:
         m_de.resize(m_n);
         m_vsig.resize(m_n);
         Real hmax_all = 0;
-        for (std::size_t i = 0; i < total; ++i) hmax_all = std::max(hmax_all, m_h[i]);
+        hmax_all = max_h(total);
         // Particles with h above h_big are also put in a coarse grid of their own.
         const Real h_big = std::min(hmax_all, Real(1.1) * median_h());
         m_big_index.clear();
@@ -810,9 +838,10 @@ private:
         const double t_force = omp_get_wtime();
         const auto n = static_cast<std::ptrdiff_t>(m_n);
         Real dt_min = std::numeric_limits<Real>::infinity();
+        std::size_t queries = 0;
         const PairData *pd = m_pair.data();
         const auto [period, half_period] = minimum_image();
-#pragma omp parallel reduction(+ : pairs) reduction(min : dt_min) if (m_n > parallel_threshold)
+#pragma omp parallel reduction(+ : pairs, queries) reduction(min : dt_min) if (m_n > parallel_threshold)
         {
             auto &c = m_scratch[std::size_t(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 64)
@@ -861,6 +890,7 @@ private:
                     }
                     c.n = kept;
                 } else {
+                    ++queries;
                     m_search.for_each_neighbour(di.x, radius,
                                                 [&](std::size_t j, const Vec<D> &dx, Real r2) {
                                                     if (r2 < r2_max) keep(j, dx, r2);
@@ -886,6 +916,7 @@ private:
             }
         }
         m_stats.force_pairs = pairs;
+        m_stats.force_queries = queries;
         m_stats.force_seconds = omp_get_wtime() - t_force;
         m_dt_next = dt_min;
         drop_ghosts();
@@ -896,7 +927,10 @@ private:
     void update_switch(Real dt) {
         if (m_set.viscosity_switch == ViscositySwitch::none || !(dt > 0)) return;
         const Real amax = m_set.alpha, amin = m_set.alpha_min;
-        for (std::size_t i = 0; i < m_n; ++i) {
+        const auto n = static_cast<std::ptrdiff_t>(m_n);
+#pragma omp parallel for schedule(static) if (m_n > light_threshold)
+        for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+            const auto i = std::size_t(ii);
             const Real tau = m_h[i] / (m_set.decay_length * std::max(m_c[i], Real(1e-300)));
             Real &a = m_alpha[i];
             if (m_set.viscosity_switch == ViscositySwitch::morris_monaghan) {
@@ -921,21 +955,29 @@ private:
         }
     }
 
-    void check_finite() const {
-        auto fail = [&](std::size_t i, const char *field) {
-            throw RunError(fmt::format("sph: non-finite {} of particle {} at step {}, t = {}",
-                                       field, m_id[i], m_step, m_t));
-        };
-        for (std::size_t i = 0; i < m_n; ++i) {
-            for (int a = 0; a < D; ++a) {
-                if (!std::isfinite(m_x[i][a])) fail(i, "position");
-                if (!std::isfinite(m_v[i][a])) fail(i, "velocity");
-            }
-            if (!std::isfinite(m_e[i])) fail(i, "internal energy");
-            if (!std::isfinite(m_rho[i]) || !(m_rho[i] > 0)) fail(i, "density");
-            if (!std::isfinite(m_h[i])) fail(i, "smoothing length");
-            if (!std::isfinite(m_p[i])) fail(i, "pressure");
+    /// The first field of particle i that is not finite (or a density not > 0), or nullptr.
+    const char *bad_field(std::size_t i) const {
+        for (int a = 0; a < D; ++a) {
+            if (!std::isfinite(m_x[i][a])) return "position";
+            if (!std::isfinite(m_v[i][a])) return "velocity";
         }
+        if (!std::isfinite(m_e[i])) return "internal energy";
+        if (!std::isfinite(m_rho[i]) || !(m_rho[i] > 0)) return "density";
+        if (!std::isfinite(m_h[i])) return "smoothing length";
+        if (!std::isfinite(m_p[i])) return "pressure";
+        return nullptr;
+    }
+
+    void check_finite() const {
+        // The lowest index with a bad value, so that the message does not depend on threads.
+        std::size_t first = m_n;
+        const auto n = static_cast<std::ptrdiff_t>(m_n);
+#pragma omp parallel for schedule(static) reduction(min : first) if (m_n > light_threshold)
+        for (std::ptrdiff_t ii = 0; ii < n; ++ii)
+            if (bad_field(std::size_t(ii)) != nullptr) first = std::min(first, std::size_t(ii));
+        if (first < m_n)
+            throw RunError(fmt::format("sph: non-finite {} of particle {} at step {}, t = {}",
+                                       bad_field(first), m_id[first], m_step, m_t));
         if (!std::isfinite(m_dt_next) || !(m_dt_next > 0))
             throw RunError(
                 fmt::format("sph: non-finite time step at step {}, t = {}", m_step, m_t));
