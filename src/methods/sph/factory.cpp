@@ -58,6 +58,10 @@ Settings read_settings(io::Config &cfg, int dim, kernels::KernelKind &kernel) {
     }
     s.balsara = cfg.boolean("sph.viscosity.balsara", dim > 1);
     s.alpha_u = cfg.real("sph.conductivity.alpha", 1, Bounds::between(0, 10));
+    s.conductivity_switch =
+        cfg.choice("sph.conductivity.switch", {"none", "price_2008"}, "none") == "price_2008";
+    if (s.conductivity_switch)
+        s.conductivity_beta = cfg.real("sph.conductivity.beta", 1, Bounds::between(0, 10));
     s.cfl = cfg.real("sph.cfl", 0.3, Bounds::between(0.01, 1));
     s.force_factor = cfg.real("sph.force_factor", 0.25, Bounds::between(0.01, 1));
     s.dt_max = cfg.real("sph.dt_max", 1e30, Bounds::positive());

@@ -53,6 +53,8 @@ public:
         col("Pressures", "p", "pressure", m_solver.p());
         col("SmoothingLengths", "h", "smoothing length h = eta (m/rho)^(1/D)", m_solver.h());
         col("ViscosityParameters", "alpha", "artificial viscosity parameter", m_solver.alpha());
+        col("DiffusionParameters", "alpha_u", "artificial conductivity parameter",
+            m_solver.alpha_u());
         if (m_exact.at) s.curves.push_back({"exact", exact_curve()});
         const auto &set = m_solver.settings();
         s.scheme = {{"Formulation", to_string(set.scheme)},
@@ -63,7 +65,8 @@ public:
                     {"ViscosityAlpha", fmt::format("{}", set.alpha)},
                     {"ViscositySwitch", to_string(set.viscosity_switch)},
                     {"Balsara", set.balsara ? "yes" : "no"},
-                    {"ConductivityAlpha", fmt::format("{}", set.alpha_u)}};
+                    {"ConductivityAlpha", fmt::format("{}", set.alpha_u)},
+                    {"ConductivitySwitch", set.conductivity_switch ? "price_2008" : "none"}};
         return s;
     }
 

@@ -236,3 +236,30 @@ TEST(SphInitial, LatticesAndSedovInjection) {
     for (std::size_t i = 0; i < ic.x.size(); ++i) e1 += ic.m[i] * ic.e[i];
     EXPECT_NEAR(e1 - e0, 3.0, 1e-12);
 }
+
+TEST(SphSolver, ConductivitySwitchActsOnlyAtAContact) {
+    // Price (2008) switch: its source h |lap u| / sqrt(u) vanishes where u is uniform, so
+    // alpha_u (starting at 0) rises at a contact at rest (rho 1 | 0.5, p = 1) and stays at 0
+    // (up to round-off) beyond the distance sound and the kernel reach in a few steps.
+    Settings s;
+    s.eta = 1.0;
+    s.conductivity_switch = true;
+    const Box<1> box(Vec<1>{{-0.5}}, Vec<1>{{0.5}});
+    auto ic = riemann_tube<1>(box, {Boundary::wall}, 0.0, {1, 0, 1}, {0.5, 0, 1}, 100,
+                              Lattice::cubic, Contrast::spacing, s);
+    CubicSolver<1> sim(std::move(ic), s);
+    for (int k = 0; k < 5; ++k) sim.step(1.0);
+    ASSERT_LT(sim.time(), 0.05);
+    Real near = 0, far = 0;
+    for (std::size_t i = 0; i < sim.size(); ++i) {
+        const Real a = sim.alpha_u()[i];
+        ASSERT_TRUE(std::isfinite(a));
+        EXPECT_GE(a, 0);
+        EXPECT_LE(a, s.alpha_u);
+        const Real x = std::abs(sim.x()[i][0]);
+        if (x < 0.05) near = std::max(near, a);
+        if (x > 0.25) far = std::max(far, a);
+    }
+    EXPECT_GT(near, 0.1);
+    EXPECT_LT(far, 1e-6);
+}

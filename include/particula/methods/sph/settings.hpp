@@ -38,7 +38,12 @@ struct Settings {
     ViscositySwitch viscosity_switch = ViscositySwitch::none;
     bool balsara = false; ///< Balsara (1995) shear limiter
     // Artificial conductivity (Price 2008): v_sig^u = sqrt(|p_i - p_j| / rho_ij).
-    Real alpha_u = 1;
+    Real alpha_u = 1; ///< fixed alpha_u, or its maximum with the switch
+    /// Time-dependent alpha_u (Price 2008, sec. 4; the rates of SPHENIX, Borrow et al. 2022):
+    /// d alpha_u/dt = beta_u H |lap u| / sqrt(u) - alpha_u v_sig / H, H = support * h, so that
+    /// conductivity acts where u has a kink on the kernel scale and decays where u is smooth.
+    bool conductivity_switch = false;
+    Real conductivity_beta = 1;
     // Time step: CFL on the signal velocity and the force criterion.
     Real cfl = 0.3;
     Real force_factor = 0.25;

@@ -99,6 +99,7 @@ public:
         m_alpha.assign(m_n, m_set.viscosity_switch == ViscositySwitch::none ? m_set.alpha
                                                                             : m_set.alpha_min);
         m_divv_old.assign(m_n, 0);
+        m_alpha_u.assign(m_n, m_set.conductivity_switch ? Real(0) : m_set.alpha_u);
         compute_forces(Real(0));
         if (m_set.viscosity_switch == ViscositySwitch::cullen_dehnen) m_divv_old = m_divv;
         check_finite();
@@ -119,6 +120,7 @@ public:
     std::span<const Real> p() const { return {m_p.data(), m_n}; }
     std::span<const Real> omega() const { return {m_omega.data(), m_n}; }
     std::span<const Real> alpha() const { return {m_alpha.data(), m_n}; }
+    std::span<const Real> alpha_u() const { return {m_alpha_u.data(), m_n}; }
     std::span<const Vec<D>> acceleration() const { return {m_a.data(), m_n}; }
     std::span<const Real> energy_rate() const { return {m_de.data(), m_n}; }
     std::span<const ParticleId> ids() const { return {m_id.data(), m_n}; }
@@ -297,6 +299,7 @@ private:
         apply(m_h);
         apply(m_id);
         apply(m_alpha);
+        apply(m_alpha_u);
         apply(m_divv_old);
         if (m_v_half.size() == m_n) apply(m_v_half);
         if (m_e_half.size() == m_n) apply(m_e_half);
@@ -604,6 +607,7 @@ private:
             d.visc = m_visc[i];
             d.p = m_p[i];
             d.e = m_e[i];
+            d.alpha_u = m_alpha_u[i < m_n ? i : m_source[i]];
         }
 
         // Pair loop: accelerations, energy rates, signal velocities.
@@ -629,6 +633,8 @@ private:
         const bool ideal = m_set.eos == Eos::ideal;
         const Real beta = m_set.beta;
         const Real alpha_u = ideal ? m_set.alpha_u : Real(0);
+        const bool cond_switch = alpha_u > 0 && m_set.conductivity_switch;
+        m_lapu.resize(m_n);
         std::size_t pairs = 0;
         const double t_force = omp_get_wtime();
         const auto n = static_cast<std::ptrdiff_t>(m_n);
@@ -639,6 +645,8 @@ private:
             const Vec<D> xi = m_x[i], vi = m_v[i];
             const Real hi = m_h[i], rhoi = m_rho[i], pi = m_p[i], ci = m_c[i], ei = m_e[i];
             const Real vci = m_visc[i];
+            const Real aui = m_pair[i].alpha_u;
+            Real lapu = 0; // sum m_j (u_i - u_j)/rho_j dW/dr / r (Brookshaw 1985)
             const Real pi_term = m_pair[i].pterm;
             const Real inv_hi = m_pair[i].inv_h, gnorm_i = m_pair[i].gnorm;
             Vec<D> acc{};
@@ -680,7 +688,9 @@ private:
                 }
                 if (alpha_u > 0) {
                     const Real vsig_u = std::sqrt(std::abs(pi - pj.p) * inv_rhobar);
-                    de_diss += alpha_u * mj * vsig_u * (ei - pj.e) * inv_rhobar * gbar * r;
+                    const Real au_ij = Real(0.5) * (aui + pj.alpha_u);
+                    de_diss += au_ij * mj * vsig_u * (ei - pj.e) * inv_rhobar * gbar * r;
+                    if (cond_switch) lapu += mj * (ei - pj.e) / rhoj * gi;
                 }
             };
             // Every j with r < support max(h_i, h_j), once: from the main grid those within
@@ -722,6 +732,7 @@ private:
             m_a[i] = acc;
             m_de[i] = de_press + de_diss;
             m_vsig[i] = vsig_max;
+            m_lapu[i] = 2 * lapu;
             Real dti = m_set.cfl * hi / vsig_max;
             const Real amag = norm(acc);
             if (amag > 0) dti = std::min(dti, m_set.force_factor * std::sqrt(hi / amag));
@@ -734,8 +745,19 @@ private:
         m_h.resize(m_n);
     }
 
-    /// Time-dependent viscosity switch, applied after the step with the new div v.
+    /// Time-dependent viscosity and conductivity switches, applied after the step with the new
+    /// div v and lap u.
     void update_switch(Real dt) {
+        if (m_set.conductivity_switch && m_set.eos == Eos::ideal && dt > 0) {
+            // Implicit in the decay, so alpha_u stays in [0, alpha_u max].
+            for (std::size_t i = 0; i < m_n; ++i) {
+                const Real H = K::support * m_h[i];
+                const Real src = m_set.conductivity_beta * H * std::abs(m_lapu[i]) /
+                                 std::sqrt(std::max(m_e[i], Real(1e-300)));
+                const Real a = (m_alpha_u[i] + dt * src) / (1 + dt * m_vsig[i] / H);
+                m_alpha_u[i] = std::min(a, m_set.alpha_u);
+            }
+        }
         if (m_set.viscosity_switch == ViscositySwitch::none || !(dt > 0)) return;
         const Real amax = m_set.alpha, amin = m_set.alpha_min;
         for (std::size_t i = 0; i < m_n; ++i) {
@@ -790,13 +812,14 @@ private:
     std::vector<Vec<D>> m_x, m_v, m_a, m_v_half;
     std::vector<Real> m_m, m_e, m_e_half, m_h, m_rho, m_omega, m_p, m_c, m_de, m_vsig;
     std::vector<Real> m_divv, m_curlv, m_divv_old, m_alpha, m_balsara, m_visc;
+    std::vector<Real> m_alpha_u, m_lapu; ///< conductivity switch and its |lap u| source
     std::vector<ParticleId> m_id;
     std::vector<std::size_t> m_source;
     /// What the force loop reads of a neighbour, in one place (two cache lines in 3D) rather
     /// than in a dozen arrays; with 1/h, sigma/h^(D+1) and p/(Omega rho^2) precomputed.
     struct PairData {
         Vec<D> x, v;
-        Real h, inv_h, gnorm, m, rho, pterm, c, visc, p, e;
+        Real h, inv_h, gnorm, m, rho, pterm, c, visc, p, e, alpha_u;
     };
     std::vector<PairData> m_pair;
     // Candidate lists of the last density loop: per thread, and per particle where it lies.
