@@ -2,6 +2,7 @@
 // data from the generators of initial.hpp.
 #include "particula/methods/sph/factory.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -237,6 +238,46 @@ std::unique_ptr<Simulation> build(io::Config &cfg) {
                           rho_in, s.eta, vel(true), [&](const Vec<2> &) { return e_in; });
             add_region<2>(ic, Vec<2>{{lo[0], y2}}, Vec<2>{{hi[0], hi[1]}}, d_out * cell, lattice,
                           rho_out, s.eta, vel(false), [&](const Vec<2> &) { return e_out; });
+            // McNally, Lyra & Passy, ApJS 201 (2012) 18: density and v_x ramps
+            // q = q_out + (q_in - q_out)/2 exp(-(0.25 Ly - |y'|)/L) outside, mirrored inside,
+            // where y' is the distance from the strip's centre line.  The sharp lattices are
+            // stretched along y so that each particle keeps its share of the mass (a stretch
+            // map, as Phantom's set-ups do); 0 keeps SWIFT's sharp interfaces.
+            const Real L = cfg.real("initial.smoothing", 0.0, Bounds::between(0, 0.1));
+            if (L > 0) {
+                const Real ym = lo[1] + 0.5 * Ly;
+                auto ramp = [&](Real y, Real q_out, Real q_in) {
+                    const Real d = std::abs(y - ym) - 0.25 * Ly; // < 0 inside the strip
+                    const Real half = 0.5 * (q_in - q_out);
+                    return d < 0 ? q_in - half * std::exp(d / L) : q_out + half * std::exp(-d / L);
+                };
+                // Cumulative mass per unit x from lo[1], sharp and smooth, on a fine grid.
+                const std::size_t nf = 20000;
+                const Real dy = Ly / Real(nf);
+                std::vector<Real> f_sharp(nf + 1, 0), f_smooth(nf + 1, 0);
+                for (std::size_t k = 0; k < nf; ++k) {
+                    const Real y = lo[1] + (Real(k) + 0.5) * dy;
+                    const bool inner = y >= y1 && y < y2;
+                    f_sharp[k + 1] = f_sharp[k] + dy * (inner ? rho_in : rho_out);
+                    f_smooth[k + 1] = f_smooth[k] + dy * ramp(y, rho_out, rho_in);
+                }
+                for (std::size_t i = 0; i < ic.x.size(); ++i) {
+                    const Real t = std::clamp((ic.x[i][1] - lo[1]) / dy, 0.0, Real(nf) - 1e-9);
+                    const auto k = std::size_t(t);
+                    const Real mass = f_sharp[k] + (t - Real(k)) * (f_sharp[k + 1] - f_sharp[k]);
+                    const auto it = std::upper_bound(f_smooth.begin(), f_smooth.end(), mass);
+                    const auto j = std::size_t(std::clamp<std::ptrdiff_t>(
+                        it - f_smooth.begin() - 1, 0, std::ptrdiff_t(nf) - 1));
+                    const Real frac = (mass - f_smooth[j]) / (f_smooth[j + 1] - f_smooth[j]);
+                    const Real y = lo[1] + (Real(j) + std::clamp(frac, 0.0, 1.0)) * dy;
+                    ic.x[i][1] = std::min(y, std::nextafter(hi[1], lo[1]));
+                    const Real rho = ramp(y, rho_out, rho_in);
+                    const Real vy = vel(false)(Vec<2>{{ic.x[i][0], y}})[1]; // seed at the new y
+                    ic.v[i] = Vec<2>{{ramp(y, -speed, speed), vy}};
+                    ic.e[i] = internal_energy(s, rho, p);
+                    ic.h[i] = s.eta * std::sqrt(ic.m[i] / rho);
+                }
+            }
         }
     }
     return make_simulation<D>(std::move(ic), s, kernel, std::move(exact));

@@ -98,3 +98,32 @@ TEST(SphFactory, BadInputIsAnInputError) {
           "sph.viscosity.switch=\"magic\"", "domain.dimension=4", "initial.kind=\"gresho\""})
         EXPECT_THROW(make(sod_text, {set}), InputError) << set;
 }
+
+TEST(SphFactory, KelvinHelmholtzSmoothRampIsInPressureBalance) {
+    // initial.smoothing = L: McNally et al.'s (2012) exponential ramps, built by stretching the
+    // lattices along y.  The masses are those of the sharp set-up (total 1 x 0.5 + 2 x 0.5), and
+    // the summed density follows the ramp well enough that p = (gamma - 1) rho u stays
+    // uniform to the lattice's summation error (a few per cent; the sharp step spreads p by
+    // 35% of its value at the interfaces, measured at 64 per side).
+    const std::string text = "[domain]\ndimension = 2\n[initial]\nkind = \"kelvin_helmholtz\"\n"
+                             "smoothing = 0.025\n[particles]\ncount = 32\n[sph]\n"
+                             "kernel = \"wendland_c4\"\n";
+    auto sim = make(text);
+    const Snapshot s = sim->snapshot();
+    const auto field = [&](const std::string &name) {
+        for (const auto &f : s.fields)
+            if (f.hdf5_name == name) return f.values;
+        ADD_FAILURE() << name;
+        return std::vector<Real>{};
+    };
+    const auto m = field("Masses"), p = field("Pressures");
+    Real mass = 0, pmin = 1e30, pmax = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        mass += m[i];
+        pmin = std::min(pmin, p[i]);
+        pmax = std::max(pmax, p[i]);
+    }
+    EXPECT_NEAR(mass, 1.5, 1e-12);
+    EXPECT_LT((pmax - pmin) / 2.5, 0.1) << pmin << " " << pmax;
+    EXPECT_THROW(make(text, {"initial.smoothing=0.5"}), InputError);
+}
