@@ -96,6 +96,11 @@ def main():
     ap.add_argument("--csv", help="write time,amplitude,width of the (first) run here")
     ap.add_argument("--plot", help="plot the amplitude of every run against time")
     ap.add_argument("--dv", type=float, default=1.0, help="velocity jump (default 1)")
+    ap.add_argument("--theory-from", type=float, default=0.1,
+                    help="start the linear-theory lines at this output time (default 0.1)")
+    ap.add_argument("--layer-factor", type=float, default=0.0,
+                    help="also draw growth at this fraction of omega (e.g. 0.63: Rayleigh's "
+                         "linear shear layer one kernel radius thick at 64 per side)")
     args = ap.parse_args()
     results = []
     for run in args.runs:
@@ -125,10 +130,17 @@ def main():
             a = np.array([r[1] for r in rows])
             ax.semilogy(t, a, "o-", ms=3, label=os.path.basename(os.path.normpath(run)))
         run, rows, omega = results[0]
-        t0, a0 = rows[0][0], rows[0][1]
+        # From --theory-from on (the seed is not the eigenmode: M first drops).
+        start = next((r for r in rows if r[0] >= args.theory_from - 1e-9), rows[0])
+        t0, a0 = start[0], start[1]
         tt = np.linspace(t0, t0 + math.log(10) / omega, 20)
         ax.semilogy(tt, a0 * np.exp(omega * (tt - t0)), "k--", lw=1,
-                    label=rf"linear theory $e^{{\omega t}}$, $\omega$ = {omega:.2f}")
+                    label=rf"vortex sheet $e^{{\omega t}}$, $\omega$ = {omega:.2f}")
+        if args.layer_factor > 0:
+            f = args.layer_factor
+            tt = np.linspace(t0, t0 + math.log(10) / (f * omega), 20)
+            ax.semilogy(tt, a0 * np.exp(f * omega * (tt - t0)), "k:", lw=1,
+                        label=rf"shear layer, {f:.2f} $\omega$")
         ax.set_xlabel("t")
         ax.set_ylabel(r"mode amplitude of $v_y$")
         ax.legend(fontsize=8)

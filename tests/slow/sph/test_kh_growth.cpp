@@ -61,7 +61,7 @@ TEST(SphSlow, KelvinHelmholtzGrowthAndSharpContact) {
     ASSERT_GT(a.amplitude, 0);
     // Linear theory of a vortex sheet: omega = k dv sqrt(rho1 rho2)/(rho1 + rho2) = 5.92.
     // SPH resolves the shear layer over about a kernel radius H = 2h (h = 1.5/64 outside):
-    // Rayleigh's piecewise-linear layer of thickness delta = H (k delta = 0.59) grows at 0.60
+    // Rayleigh's piecewise-linear layer of thickness delta = H (k delta = 0.59) grows at 0.63
     // of the sheet's rate, so at least half of it must be reached.
     const Real omega = 4 * std::numbers::pi * 1.0 * std::sqrt(2.0) / 3.0;
     const Real efolds = std::log(b.amplitude / a.amplitude);
