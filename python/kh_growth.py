@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Growth of the seeded Kelvin-Helmholtz mode in a particula run directory.
 
-    python3 kh_growth.py RUN_DIR [RUN_DIR ...] [--csv OUT.csv] [--plot OUT.png]
+    python3 kh_growth.py RUN_DIR [RUN_DIR ...] [--csv OUT.csv] [--plot OUT.png] [--maps OUT.png]
 
 For every snapshot_NNNN.h5 (SWIFT layout: PartType0/Coordinates relative to Header/BoxOrigin,
 Velocities, Densities, Masses) prints the time, the mode amplitude of v_y and the width of the
@@ -96,6 +96,8 @@ def main():
     ap.add_argument("--csv", help="write time,amplitude,width of the (first) run here")
     ap.add_argument("--plot", help="plot the amplitude of every run against time")
     ap.add_argument("--dv", type=float, default=1.0, help="velocity jump (default 1)")
+    ap.add_argument("--maps", help="density maps of every run (one row each) at --map-times")
+    ap.add_argument("--map-times", default="0.5,1,1.5,2", help="times of the maps (nearest output)")
     ap.add_argument("--theory-from", type=float, default=0.1,
                     help="start the linear-theory lines at this output time (default 0.1)")
     ap.add_argument("--layer-factor", type=float, default=0.0,
@@ -146,6 +148,39 @@ def main():
         ax.legend(fontsize=8)
         fig.tight_layout()
         fig.savefig(args.plot, dpi=120)
+    if args.maps:
+        density_maps(args.runs, [float(t) for t in args.map_times.split(",")], args.maps)
+
+
+def density_maps(runs, times, out):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axs = plt.subplots(len(runs), len(times), figsize=(2.2 * len(times), 2.3 * len(runs)),
+                            squeeze=False)
+    for r, run in enumerate(runs):
+        files = glob.glob(os.path.join(run, "snapshot_*.h5"))
+        stamped = []
+        for p in files:
+            with h5py.File(p, "r") as f:
+                stamped.append((float(np.ravel(f["Header"].attrs["Time"])[0]), p))
+        for c, want in enumerate(times):
+            t, p = min(stamped, key=lambda tp: abs(tp[0] - want))
+            _, X, Y, _, rho, _, _ = read(p)
+            ax = axs[r][c]
+            # Markers that tile the panel whatever the resolution.
+            ax.scatter(X, Y, c=rho, s=30000 / len(X), vmin=1, vmax=2, cmap="viridis",
+                       linewidths=0)
+            ax.set_aspect("equal")
+            ax.set_xlim(0, 1)
+            ax.set_ylim(0, 1)
+            ax.set_xticks([])
+            ax.set_yticks([])
+            ax.set_title(f"{os.path.basename(os.path.normpath(run))}, t = {t:g}", fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=70)
 
 
 if __name__ == "__main__":
