@@ -104,6 +104,7 @@ public:
         m_alpha.assign(m_n, m_set.viscosity_switch == ViscositySwitch::none ? m_set.alpha
                                                                             : m_set.alpha_min);
         m_divv_old.assign(m_n, 0);
+        m_alpha_u.assign(m_n, m_set.conductivity_switch ? Real(0) : m_set.alpha_u);
         compute_forces(Real(0));
         if (m_set.viscosity_switch == ViscositySwitch::cullen_dehnen) m_divv_old = m_divv;
         check_finite();
@@ -124,6 +125,7 @@ public:
     std::span<const Real> p() const { return {m_p.data(), m_n}; }
     std::span<const Real> omega() const { return {m_omega.data(), m_n}; }
     std::span<const Real> alpha() const { return {m_alpha.data(), m_n}; }
+    std::span<const Real> alpha_u() const { return {m_alpha_u.data(), m_n}; }
     std::span<const Vec<D>> acceleration() const { return {m_a.data(), m_n}; }
     std::span<const Real> energy_rate() const { return {m_de.data(), m_n}; }
     std::span<const ParticleId> ids() const { return {m_id.data(), m_n}; }
@@ -201,7 +203,7 @@ private:
     /// than in a dozen arrays; with 1/h, sigma/h^(D+1) and p/(Omega rho^2) precomputed.
     struct PairData {
         Vec<D> x, v;
-        Real h, inv_h, gnorm, m, rho, pterm, c, visc, p, e;
+        Real h, inv_h, gnorm, m, rho, pterm, c, visc, p, e, alpha_u;
     };
     /// The density loop's candidates of one particle, one array per quantity (per thread).
     struct Candidates {
@@ -361,6 +363,7 @@ private:
         apply(m_h);
         apply(m_id);
         apply(m_alpha);
+        apply(m_alpha_u);
         apply(m_divv_old);
         if (m_v_half.size() == m_n) apply(m_v_half);
         if (m_e_half.size() == m_n) apply(m_e_half);
@@ -649,6 +652,7 @@ private:
         Vec<D> acc{};
         Real de = 0;
         Real vsig_max = 0;
+        Real lapu = 0; ///< lap u for the conductivity switch (Brookshaw 1985)
     };
 
     /// The pair terms of particle i over its kept neighbours c (index, x_i - x_j, r, 1/r):
@@ -656,7 +660,7 @@ private:
     /// conductivity, and the largest signal velocity.  One pass without branches over arrays,
     /// so that it vectorises.
     template <bool GradH>
-    PairTotals pair_sums(const PairData &di, const Candidates &c, Real beta, Real alpha_u) const {
+    PairTotals pair_sums(const PairData &di, const Candidates &c, Real beta) const {
         const PairData *pd = m_pair.data();
         const std::uint32_t *cj = c.j.data();
         const Real *cr = c.r.data(), *cinv = c.inv_r.data();
@@ -665,10 +669,10 @@ private:
         const Real *dx2 = D > 2 ? c.dx[2].data() : dx0;
         const std::size_t count = c.size();
         const Real inv_hi = di.inv_h, gnorm_i = di.gnorm, rhoi = di.rho, ci = di.c;
-        const Real pi_term = di.pterm, vci = di.visc, pi = di.p, ei = di.e;
-        Real a0 = 0, a1 = 0, a2 = 0, de_press = 0, de_diss = 0;
+        const Real pi_term = di.pterm, vci = di.visc, pi = di.p, ei = di.e, aui = di.alpha_u;
+        Real a0 = 0, a1 = 0, a2 = 0, de_press = 0, de_diss = 0, lapu = 0;
         Real vsig_max = 2 * ci;
-#pragma omp simd reduction(+ : a0, a1, a2, de_press, de_diss) reduction(max : vsig_max)
+#pragma omp simd reduction(+ : a0, a1, a2, de_press, de_diss, lapu) reduction(max : vsig_max)
         for (std::size_t k = 0; k < count; ++k) {
             const PairData &pj = pd[cj[k]];
             const Real r = cr[k], inv_r = cinv[k];
@@ -700,7 +704,9 @@ private:
             const Real fv = -Real(0.5) * alpha_ij * vsig * mu * inv_rhobar * mj * gbar;
             de_diss += Real(0.5) * fv * vdx;
             const Real vsig_u = std::sqrt(std::abs(pi - pj.p) * inv_rhobar);
-            de_diss += alpha_u * mj * vsig_u * (ei - pj.e) * inv_rhobar * gbar * r;
+            const Real au_ij = Real(0.5) * (aui + pj.alpha_u);
+            de_diss += au_ij * mj * vsig_u * (ei - pj.e) * inv_rhobar * gbar * r;
+            lapu += mj * (ei - pj.e) * inv_rhobar * gi;
             const Real f = fp + fv;
             a0 -= f * dx0[k];
             if constexpr (D > 1) a1 -= f * dx1[k];
@@ -712,6 +718,7 @@ private:
         if constexpr (D > 2) t.acc[2] = a2;
         t.de = de_press + de_diss;
         t.vsig_max = vsig_max;
+        t.lapu = 2 * lapu;
         return t;
     }
 
@@ -790,6 +797,7 @@ private:
         // by the mean density: 1/h, sigma/h^(D+1) (grad W = df(r/h) sigma/h^(D+1) dx/r) and
         // the pressure term p/(Omega rho^2).
         m_pair.resize(total);
+        const bool ideal = m_set.eos == Eos::ideal;
         const auto n_total = static_cast<std::ptrdiff_t>(total);
 #pragma omp parallel for schedule(static) if (m_n > light_threshold)
         for (std::ptrdiff_t ii = 0; ii < n_total; ++ii) {
@@ -809,6 +817,8 @@ private:
             d.visc = m_visc[i];
             d.p = m_p[i];
             d.e = m_e[i];
+            // No conductivity for the isothermal EOS (e is the placeholder c^2 there).
+            d.alpha_u = ideal ? m_alpha_u[i < m_n ? i : m_source[i]] : Real(0);
         }
 
         // Pair loop: accelerations, energy rates, signal velocities.
@@ -831,9 +841,8 @@ private:
             m_search_big.build(std::span<const Vec<D>>(m_x_big.data(), m_x_big.size()), m_box,
                                support * hmax_all);
         const Real big_radius = support * hmax_all;
-        const bool ideal = m_set.eos == Eos::ideal;
         const Real beta = m_set.beta;
-        const Real alpha_u = ideal ? m_set.alpha_u : Real(0);
+        m_lapu.resize(m_n);
         std::size_t pairs = 0;
         const double t_force = omp_get_wtime();
         const auto n = static_cast<std::ptrdiff_t>(m_n);
@@ -904,11 +913,12 @@ private:
                                                     });
                 c.finish();
                 pairs += c.size();
-                const PairTotals t = gradh ? pair_sums<true>(di, c, beta, alpha_u)
-                                           : pair_sums<false>(di, c, beta, alpha_u);
+                const PairTotals t =
+                    gradh ? pair_sums<true>(di, c, beta) : pair_sums<false>(di, c, beta);
                 m_a[i] = t.acc;
                 m_de[i] = t.de;
                 m_vsig[i] = t.vsig_max;
+                m_lapu[i] = t.lapu;
                 Real dti = m_set.cfl * hi / t.vsig_max;
                 const Real amag = norm(t.acc);
                 if (amag > 0) dti = std::min(dti, m_set.force_factor * std::sqrt(hi / amag));
@@ -923,8 +933,19 @@ private:
         m_h.resize(m_n);
     }
 
-    /// Time-dependent viscosity switch, applied after the step with the new div v.
+    /// Time-dependent viscosity and conductivity switches, applied after the step with the new
+    /// div v and lap u.
     void update_switch(Real dt) {
+        if (m_set.conductivity_switch && m_set.eos == Eos::ideal && dt > 0) {
+            // Implicit in the decay, so alpha_u stays in [0, alpha_u max].
+            for (std::size_t i = 0; i < m_n; ++i) {
+                const Real H = K::support * m_h[i];
+                const Real src = m_set.conductivity_beta * H * std::abs(m_lapu[i]) /
+                                 std::sqrt(std::max(m_e[i], Real(1e-300)));
+                const Real a = (m_alpha_u[i] + dt * src) / (1 + dt * m_vsig[i] / H);
+                m_alpha_u[i] = std::min(a, m_set.alpha_u);
+            }
+        }
         if (m_set.viscosity_switch == ViscositySwitch::none || !(dt > 0)) return;
         const Real amax = m_set.alpha, amin = m_set.alpha_min;
         const auto n = static_cast<std::ptrdiff_t>(m_n);
@@ -990,6 +1011,7 @@ private:
     std::vector<Vec<D>> m_x, m_v, m_a, m_v_half;
     std::vector<Real> m_m, m_e, m_e_half, m_h, m_rho, m_omega, m_p, m_c, m_de, m_vsig;
     std::vector<Real> m_divv, m_curlv, m_divv_old, m_alpha, m_balsara, m_visc;
+    std::vector<Real> m_alpha_u, m_lapu; ///< conductivity switch and its |lap u| source
     std::vector<ParticleId> m_id;
     std::vector<std::size_t> m_source;
     std::vector<PairData> m_pair;
