@@ -201,9 +201,9 @@ public:
 private:
     /// What the force loop reads of a neighbour, in one place (two cache lines in 3D) rather
     /// than in a dozen arrays; with 1/h, sigma/h^(D+1) and p/(Omega rho^2) precomputed.
-    struct PairData {
+    struct alignas(64) PairData {
         Vec<D> x, v;
-        Real h, inv_h, gnorm, m, rho, pterm, c, visc, p, e, alpha_u;
+        Real inv_h, m, rho, pterm, c, visc, p, e, alpha_u;
     };
     /// The density loop's candidates of one particle, one array per quantity (per thread).
     struct Candidates {
@@ -668,7 +668,8 @@ private:
         const Real *dx1 = D > 1 ? c.dx[1].data() : dx0;
         const Real *dx2 = D > 2 ? c.dx[2].data() : dx0;
         const std::size_t count = c.size();
-        const Real inv_hi = di.inv_h, gnorm_i = di.gnorm, rhoi = di.rho, ci = di.c;
+        const Real inv_hi = di.inv_h, rhoi = di.rho, ci = di.c;
+        const Real gnorm_i = K::sigma() * pow_d(inv_hi) * inv_hi;
         const Real pi_term = di.pterm, vci = di.visc, pi = di.p, ei = di.e, aui = di.alpha_u;
         Real a0 = 0, a1 = 0, a2 = 0, de_press = 0, de_diss = 0, lapu = 0;
         Real vsig_max = 2 * ci;
@@ -677,7 +678,8 @@ private:
             const PairData &pj = pd[cj[k]];
             const Real r = cr[k], inv_r = cinv[k];
             const Real gi = K::df(r * inv_hi) * gnorm_i * inv_r;
-            const Real gj = K::df(r * pj.inv_h) * pj.gnorm * inv_r;
+            const Real inv_hj = pj.inv_h;
+            const Real gj = K::df(r * inv_hj) * (K::sigma() * pow_d(inv_hj) * inv_hj) * inv_r;
             const Real mj = pj.m;
             const Real dv0 = di.v[0] - pj.v[0];
             Real dv1 = 0, dv2 = 0;
@@ -806,9 +808,7 @@ private:
             PairData &d = m_pair[i];
             d.x = m_x[i];
             d.v = m_v[i];
-            d.h = m_h[i];
             d.inv_h = inv_h;
-            d.gnorm = K::sigma() * pow_d(inv_h) * inv_h;
             d.m = m_m[i];
             d.rho = m_rho[i];
             d.pterm = gradh ? m_p[i] / (m_omega[i] * m_rho[i] * m_rho[i])
@@ -857,16 +857,19 @@ private:
             for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
                 const auto i = std::size_t(ii);
                 const PairData &di = pd[i];
-                const Real hi = di.h;
+                const Real hi = m_h[i];
+                const Real support2 = support * support;
                 // Every j with r < support max(h_i, h_j), once: from the main grid those within
                 // support max(h_i, h_big), from the coarse grid the large-h ones beyond that.
                 const Real radius = support * std::max(hi, h_big);
                 const Real r2_max = radius * radius;
+                const Real r2_own = support2 * hi * hi;
                 c.clear();
                 auto keep = [&](std::size_t j, const Vec<D> &dx, Real r2) {
                     if (j == i) return;
-                    const Real reach = support * std::max(hi, pd[j].h);
-                    if (r2 >= reach * reach) return;
+                    // r < support max(h_i, h_j), with h_j as 1/h_j.
+                    const Real inv_hj = pd[j].inv_h;
+                    if (r2 >= r2_own && r2 * inv_hj * inv_hj >= support2) return;
                     c.push_pair(std::uint32_t(j), dx, r2);
                 };
                 if (radius <= m_nb_radius[i]) {
@@ -892,10 +895,11 @@ private:
                             c.dx[ax][kept] = d;
                             r2 += d * d;
                         }
-                        const Real reach = support * std::max(hi, pj.h);
+                        const Real inv_hj = pj.inv_h;
                         cj[kept] = j;
                         cr[kept] = r2;
-                        kept += (r2 < r2_max) & (r2 < reach * reach) & (j != i);
+                        kept += (r2 < r2_max) &
+                                ((r2 < r2_own) | (r2 * inv_hj * inv_hj < support2)) & (j != i);
                     }
                     c.n = kept;
                 } else {
@@ -938,7 +942,10 @@ private:
     void update_switch(Real dt) {
         if (m_set.conductivity_switch && m_set.eos == Eos::ideal && dt > 0) {
             // Implicit in the decay, so alpha_u stays in [0, alpha_u max].
-            for (std::size_t i = 0; i < m_n; ++i) {
+            const auto n = static_cast<std::ptrdiff_t>(m_n);
+#pragma omp parallel for schedule(static) if (m_n > light_threshold)
+            for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
+                const auto i = std::size_t(ii);
                 const Real H = K::support * m_h[i];
                 const Real src = m_set.conductivity_beta * H * std::abs(m_lapu[i]) /
                                  std::sqrt(std::max(m_e[i], Real(1e-300)));
