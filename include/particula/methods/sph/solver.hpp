@@ -206,7 +206,7 @@ private:
         Real inv_h, m, rho, pterm, c, visc, p, e, alpha_u;
     };
     /// The density loop's candidates of one particle, one array per quantity (per thread).
-    struct Candidates {
+    struct alignas(64) Candidates {
         std::vector<std::uint32_t> j;
         std::array<std::vector<Real>, D> dx, dv;
         std::vector<Real> r, inv_r, m;
@@ -1024,12 +1024,15 @@ private:
     std::vector<PairData> m_pair;
     std::vector<Candidates> m_scratch;
     // Candidate lists of the last density loop: per thread, and per particle where it lies.
-    std::vector<std::vector<std::uint32_t>> m_nb;
+    /// One thread's index list, on cache lines of its own: the threads append to their lists
+    /// all the time, and vector headers side by side would share a line (false sharing).
+    struct alignas(64) IndexList : std::vector<std::uint32_t> {};
+    std::vector<IndexList> m_nb;
     std::vector<std::uint32_t> m_nb_thread, m_nb_count;
     std::vector<std::size_t> m_nb_begin;
     std::vector<Real> m_nb_radius;
     // Verlet lists over several steps (see compute_density).
-    std::vector<std::vector<std::uint32_t>> m_vl;
+    std::vector<IndexList> m_vl;
     std::vector<std::uint32_t> m_vl_thread, m_vl_count;
     std::vector<std::size_t> m_vl_begin;
     std::vector<Real> m_vl_radius;
