@@ -1,6 +1,7 @@
 // The SPH engine on small problems: uniform states at rest, the h-rho relation, conservation of
 // momentum and energy, independence of the thread count, walls, input checks.
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <tuple>
 
@@ -213,6 +214,9 @@ TEST(SphSolver, VerletListsGiveTheFreshQueryResults) {
         dv = std::max(dv, norm(v1[i] - v0[i]));
         drho = std::max(drho, std::abs(rho1[i] / rho0[i] - 1));
     }
+    std::printf("Verlet lists vs fresh queries after 24 steps (%d reused, %d rebuilt): "
+                "max |drho/rho| %.2e, |dv| %.2e, |dx| %.2e\n",
+                reused, rebuilt, drho, dv, dx);
     EXPECT_LT(drho, 1e-10);
     EXPECT_LT(dv, 1e-10);
     EXPECT_LT(dx, 1e-12);

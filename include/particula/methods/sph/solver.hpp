@@ -63,6 +63,12 @@ public:
     static constexpr std::size_t parallel_threshold = 1024;
     /// The same for the loops with a few operations per particle (kicks, maxima, the EOS).
     static constexpr std::size_t light_threshold = 16384;
+    /// The density loop gathers candidates within support * gather_factor * h, so that the
+    /// h-rho solve can grow h by this much without a new query (h is predicted, so it rarely
+    /// needs to); particles with h above gather_factor times the median go to the coarse grid,
+    /// so that every particle at or above the median finds its force neighbours among its
+    /// density candidates.
+    static constexpr Real gather_factor = 1.05;
 
     Solver(InitialData<D> init, const Settings &settings)
         : m_set(settings), m_box(init.box), m_boundary(init.boundary) {
@@ -484,7 +490,7 @@ private:
                 for (int it = 0; it < m_set.h_max_iterations; ++it) {
                     if (support * h > support * gather_h) {
                         // Gather the candidates once for a range of h.
-                        gather_h = std::min(Real(1.1) * h, search_h);
+                        gather_h = std::min(gather_factor * h, search_h);
                         if (h > gather_h) h = gather_h;
                         c.clear();
                         gather_radius = std::min(support * gather_h, radius_cap);
@@ -828,7 +834,7 @@ private:
         Real hmax_all = 0;
         hmax_all = max_h(total);
         // Particles with h above h_big are also put in a coarse grid of their own.
-        const Real h_big = std::min(hmax_all, Real(1.1) * median_h());
+        const Real h_big = std::min(hmax_all, gather_factor * median_h());
         m_big_index.clear();
         m_x_big.clear();
         for (std::size_t j = 0; j < total; ++j)

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Side-by-side SPH step benchmark of two builds of bench_sph (e.g. an old commit and this one):
+# the binaries run alternately, REPS times at 32^3 and 64^3 and once at 128^3, with 1 and 2
+# threads, and the medians of every phase are printed.  The machines are shared and noisy, so
+# compare the two columns of one run, not numbers of different runs.
+#   bench/compare_sph.sh OLD/bench_sph NEW/bench_sph [REPS=5] [OUT.csv]
+set -euo pipefail
+old=$1 new=$2 reps=${3:-5} out=${4:-compare_sph.csv}
+: >"$out"
+run() { # label binary size threads min_time
+  OMP_NUM_THREADS=$4 "$2" --benchmark_filter="BM_SphStep/$3/" --benchmark_min_time="$5" \
+    --benchmark_format=csv 2>/dev/null | grep '^"BM_' | sed "s/^/$1,$3,$4,/" >>"$out"
+}
+for threads in 1 2; do
+  for ((r = 0; r < reps; ++r)); do run old "$old" 32 $threads 0.3; run new "$new" 32 $threads 0.3; done
+  for ((r = 0; r < (reps + 1) / 2; ++r)); do run old "$old" 64 $threads 0.3; run new "$new" 64 $threads 0.3; done
+  run old "$old" 128 $threads 0.01
+  run new "$new" 128 $threads 0.01
+done
+python3 - "$out" <<'PY'
+import csv, statistics, sys
+rows = {}
+names = None
+for line in open(sys.argv[1]):
+    label, size, threads, rest = line.rstrip("\n").split(",", 3)
+    fields = next(csv.reader([rest]))
+    # Google Benchmark's CSV columns; the counters follow in alphabetical order.
+    rows.setdefault((int(size), int(threads), label), []).append(fields)
+head = "N^3 threads build reps step_ms search_ms density_ms force_ms updates/s/core"
+print(head)
+for key in sorted(rows):
+    runs = rows[key]
+    step = statistics.median(float(f[2]) for f in runs)
+    # counters: ..., density_s, [force_queries,] force_s, h_sweeps, interactions, neighbours,
+    # particles, search_s, threads, updates_per_s_per_core (last)
+    def counter(f, name_from_end):
+        return float(f[len(f) - name_from_end])
+    upd = statistics.median(counter(f, 1) for f in runs)
+    search = statistics.median(counter(f, 3) for f in runs)
+    density = statistics.median(float(f[10]) for f in runs)
+    force = statistics.median(counter(f, 8) for f in runs)
+    print(f"{key[0]:4d} {key[1]:7d} {key[2]:>5s} {len(runs):4d} {step:9.1f} {1e3*search:9.2f} "
+          f"{1e3*density:10.1f} {1e3*force:8.1f} {upd:14.3g}")
+PY
