@@ -389,6 +389,37 @@ private:
         return {period, half_period};
     }
 
+    /// Writes the candidates list[0, count) into c (index, x_i - x_j, r^2) and keeps those
+    /// for which accept(j, r^2) holds, without a branch on the distance (a coin flip near the
+    /// edge of the support): every candidate is written, the count advances by the test.
+    template <class Position, class Accept>
+    static void filter_candidates(const std::uint32_t *list, std::size_t count, const Vec<D> &xi,
+                                  const std::array<Real, D> &period,
+                                  const std::array<Real, D> &half_period, Position position,
+                                  Accept accept, Candidates &c) {
+        c.grow(count);
+        std::uint32_t *cj = c.j.data();
+        Real *cr = c.r.data();
+        std::size_t kept = 0;
+        for (std::size_t k = 0; k < count; ++k) {
+            const std::uint32_t j = list[k];
+            const Vec<D> &xj = position(j);
+            Real r2 = 0;
+            for (int a = 0; a < D; ++a) {
+                const auto ax = std::size_t(a);
+                Real d = xi[a] - xj[a];
+                d = d > half_period[ax] ? d - period[ax] : d;
+                d = d < -half_period[ax] ? d + period[ax] : d;
+                c.dx[ax][kept] = d;
+                r2 += d * d;
+            }
+            cj[kept] = j;
+            cr[kept] = r2;
+            kept += accept(j, r2) ? 1u : 0u;
+        }
+        c.n = kept;
+    }
+
     /// The median smoothing length of the real particles, from at most 4096 evenly spaced
     /// ones (it only sizes the cells and picks the large-h particles, so a sample will do).
     Real median_h() const {
@@ -500,33 +531,15 @@ private:
                         };
                         if (use_verlet &&
                             (gather_radius + 2 * max_disp) * (1 + Real(1e-12)) <= m_vl_radius[i]) {
-                            // Every particle now within the gather radius is in the list.
-                            // Written without a branch on the distance (a coin flip near
-                            // the gather radius): every entry is stored, the count advances
-                            // only for those inside; then their masses and velocities.
-                            const std::uint32_t *list = m_vl[m_vl_thread[i]].data() + m_vl_begin[i];
-                            const std::uint32_t list_count = m_vl_count[i];
-                            c.grow(list_count);
-                            std::uint32_t *cj = c.j.data();
-                            Real *cr = c.r.data();
-                            std::size_t inside = 0;
-                            for (std::uint32_t k = 0; k < list_count; ++k) {
-                                const std::uint32_t j = list[k];
-                                const Vec<D> &xj = m_x[j];
-                                Real r2 = 0;
-                                for (int a = 0; a < D; ++a) {
-                                    const auto ax = std::size_t(a);
-                                    Real d = xi[a] - xj[a];
-                                    d = d > half_period[ax] ? d - period[ax] : d;
-                                    d = d < -half_period[ax] ? d + period[ax] : d;
-                                    c.dx[ax][inside] = d;
-                                    r2 += d * d;
-                                }
-                                cj[inside] = j;
-                                cr[inside] = r2;
-                                inside += r2 < r2_gather ? 1u : 0u;
-                            }
-                            c.n = inside;
+                            // Every particle now within the gather radius is in the list;
+                            // then the masses and velocities of those inside.
+                            filter_candidates(
+                                m_vl[m_vl_thread[i]].data() + m_vl_begin[i], m_vl_count[i], xi,
+                                period, half_period,
+                                [&](std::uint32_t j) -> const Vec<D> & { return m_x[j]; },
+                                [&](std::uint32_t, Real r2) { return r2 < r2_gather; }, c);
+                            const std::size_t inside = c.n;
+                            const std::uint32_t *cj = c.j.data();
                             Real *cm = c.m.data();
                             for (std::size_t k = 0; k < inside; ++k) {
                                 const std::size_t j = cj[k];
@@ -880,34 +893,16 @@ private:
                 };
                 if (radius <= m_nb_radius[i]) {
                     // The density loop's candidates cover the radius: the same particles in the
-                    // same order as a new query.  Kept without a branch (the test is a coin flip
-                    // near the edge of the support): every candidate is written, the count
-                    // advances only for those inside.
-                    const std::uint32_t *list = m_nb[m_nb_thread[i]].data() + m_nb_begin[i];
-                    const std::uint32_t count = m_nb_count[i];
-                    c.grow(count);
-                    std::uint32_t *cj = c.j.data();
-                    Real *cr = c.r.data();
-                    std::size_t kept = 0;
-                    for (std::uint32_t k = 0; k < count; ++k) {
-                        const std::uint32_t j = list[k];
-                        const PairData &pj = pd[j];
-                        Real r2 = 0;
-                        for (int a = 0; a < D; ++a) {
-                            const auto ax = std::size_t(a);
-                            Real d = di.x[a] - pj.x[a];
-                            d = d > half_period[ax] ? d - period[ax] : d;
-                            d = d < -half_period[ax] ? d + period[ax] : d;
-                            c.dx[ax][kept] = d;
-                            r2 += d * d;
-                        }
-                        const Real inv_hj = pj.inv_h;
-                        cj[kept] = j;
-                        cr[kept] = r2;
-                        kept += (r2 < r2_max) &
-                                ((r2 < r2_own) | (r2 * inv_hj * inv_hj < support2)) & (j != i);
-                    }
-                    c.n = kept;
+                    // same order as a new query.
+                    filter_candidates(
+                        m_nb[m_nb_thread[i]].data() + m_nb_begin[i], m_nb_count[i], di.x, period,
+                        half_period, [&](std::uint32_t j) -> const Vec<D> & { return pd[j].x; },
+                        [&](std::uint32_t j, Real r2) {
+                            const Real inv_hj = pd[j].inv_h;
+                            return (r2 < r2_max) &
+                                   ((r2 < r2_own) | (r2 * inv_hj * inv_hj < support2)) & (j != i);
+                        },
+                        c);
                 } else {
                     ++queries;
                     m_search.for_each_neighbour(di.x, radius,
