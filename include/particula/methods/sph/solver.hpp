@@ -69,6 +69,9 @@ public:
     /// so that every particle at or above the median finds its force neighbours among its
     /// density candidates.
     static constexpr Real gather_factor = 1.05;
+    /// m_nb_thread values from here on name a thread's Verlet lists rather than its kept
+    /// candidate lists.
+    static constexpr std::uint32_t from_verlet = 1u << 16;
 
     Solver(InitialData<D> init, const Settings &settings)
         : m_set(settings), m_box(init.box), m_boundary(init.boundary) {
@@ -420,6 +423,14 @@ private:
         c.n = kept;
     }
 
+    /// Where the force loop finds particle i's candidates: its Verlet list or the copy of its
+    /// density-loop candidates.
+    const std::uint32_t *candidate_list(std::size_t i) const {
+        const std::uint32_t src = m_nb_thread[i];
+        return (src >= from_verlet ? m_vl[src - from_verlet].data() : m_nb[src].data()) +
+               m_nb_begin[i];
+    }
+
     /// The median smoothing length of the real particles, from at most 4096 evenly spaced
     /// ones (it only sizes the cells and picks the large-h particles, so a sample will do).
     Real median_h() const {
@@ -518,6 +529,7 @@ private:
                 Real rho_s = 0, dwdh_sum = 0, divv = 0;
                 std::array<Real, 3> curl{0, 0, 0};
                 std::size_t count = 0, pairs_here = 0;
+                bool from_list = false; // the candidates came from i's Verlet list
                 for (int it = 0; it < m_set.h_max_iterations; ++it) {
                     if (support * h > support * gather_h) {
                         // Gather the candidates once for a range of h.
@@ -533,6 +545,7 @@ private:
                             (gather_radius + 2 * max_disp) * (1 + Real(1e-12)) <= m_vl_radius[i]) {
                             // Every particle now within the gather radius is in the list;
                             // then the masses and velocities of those inside.
+                            from_list = true;
                             filter_candidates(
                                 m_vl[m_vl_thread[i]].data() + m_vl_begin[i], m_vl_count[i], xi,
                                 period, half_period,
@@ -548,6 +561,7 @@ private:
                                     c.dv[std::size_t(a)][k] = m_v[j][a] - vi[a];
                             }
                         } else if (rebuild) {
+                            from_list = true;
                             auto &vl = m_vl[thread];
                             m_vl_thread[i] = std::uint32_t(thread);
                             m_vl_begin[i] = vl.size();
@@ -560,6 +574,7 @@ private:
                                 });
                             m_vl_count[i] = std::uint32_t(vl.size() - m_vl_begin[i]);
                         } else {
+                            from_list = false;
                             m_search.for_each_neighbour(xi, gather_radius, take);
                         }
                         c.finish();
@@ -640,11 +655,21 @@ private:
                 }
                 m_h[i] = h;
                 m_rho[i] = rho_s;
-                m_nb_thread[i] = std::uint32_t(thread);
-                m_nb_begin[i] = kept.size();
-                m_nb_count[i] = std::uint32_t(count);
-                m_nb_radius[i] = gather_radius;
-                kept.insert(kept.end(), c.j.begin(), c.j.begin() + std::ptrdiff_t(count));
+                if (from_list) {
+                    // The force loop walks the Verlet list itself (every particle now within
+                    // its radius less twice the largest displacement is in it), rather than a
+                    // copy of the candidates: at 128^3 those copies were about 0.5 GB a step.
+                    m_nb_thread[i] = from_verlet + m_vl_thread[i];
+                    m_nb_begin[i] = m_vl_begin[i];
+                    m_nb_count[i] = m_vl_count[i];
+                    m_nb_radius[i] = (m_vl_radius[i] - 2 * max_disp) * (1 - Real(1e-12));
+                } else {
+                    m_nb_thread[i] = std::uint32_t(thread);
+                    m_nb_begin[i] = kept.size();
+                    m_nb_count[i] = std::uint32_t(count);
+                    m_nb_radius[i] = gather_radius;
+                    kept.insert(kept.end(), c.j.begin(), c.j.begin() + std::ptrdiff_t(count));
+                }
                 // Omega = 1 - (dh/drho) sum m_j dW/dh with dh/drho = -h/(D rho).
                 m_omega[i] =
                     m_set.scheme == Scheme::gradh ? 1 + h / (Real(D) * rho_s) * dwdh_sum : Real(1);
@@ -895,8 +920,8 @@ private:
                     // The density loop's candidates cover the radius: the same particles in the
                     // same order as a new query.
                     filter_candidates(
-                        m_nb[m_nb_thread[i]].data() + m_nb_begin[i], m_nb_count[i], di.x, period,
-                        half_period, [&](std::uint32_t j) -> const Vec<D> & { return pd[j].x; },
+                        candidate_list(i), m_nb_count[i], di.x, period, half_period,
+                        [&](std::uint32_t j) -> const Vec<D> & { return pd[j].x; },
                         [&](std::uint32_t j, Real r2) {
                             const Real inv_hj = pd[j].inv_h;
                             return (r2 < r2_max) &
