@@ -58,6 +58,7 @@ template <int D>
 void check_uniform_at_rest(std::size_t count, Lattice kind) {
     Settings s;
     s.eta = 1.2;
+    s.h_tolerance = 1e-6; // tighter than the default 1e-4, so the h-rho check below is too
     auto ic = uniform_box<D>(unit_box<D>(), all<D>(Boundary::periodic), count, kind, 2.0, 1.0, s);
     CubicSolver<D> sim(std::move(ic), s);
     const auto rho = sim.rho();

@@ -443,8 +443,6 @@ private:
         return *mid;
     }
 
-    Real h_max_real() const { return max_h(m_n); }
-
     /// The largest h of the first `count` particles.
     Real max_h(std::size_t count) const {
         Real hmax = 0;
@@ -777,7 +775,7 @@ private:
         for (auto b : m_boundary) has_walls = has_walls || b == Boundary::wall;
         m_e.resize(m_n);
         m_h.resize(m_n);
-        Real hmax = h_max_real();
+        Real hmax = max_h(m_n);
         // Cells sized for the bulk of the particles; the few with a much larger h (the hot
         // bubble of a blast) query more cells, and are found by the others through a second
         // grid, so that they do not inflate every particle's search.
@@ -808,7 +806,7 @@ private:
             compute_density(search_h, h_cell);
             m_stats.density_seconds += omp_get_wtime() - t_density;
             ++m_stats.ghost_passes;
-            const Real new_max = h_max_real();
+            const Real new_max = max_h(m_n);
             if (new_max < search_h * Real(0.999)) break;
             if (pass > 20) throw RunError("sph: the smoothing lengths grow without bound");
             hmax = new_max;
@@ -892,6 +890,7 @@ private:
         const auto n = static_cast<std::ptrdiff_t>(m_n);
         Real dt_min = std::numeric_limits<Real>::infinity();
         std::size_t queries = 0;
+        const Real support2 = support * support;
         const PairData *pd = m_pair.data();
         const auto [period, half_period] = minimum_image();
 #pragma omp parallel reduction(+ : pairs, queries) reduction(min : dt_min) if (m_n > parallel_threshold)
@@ -902,7 +901,6 @@ private:
                 const auto i = std::size_t(ii);
                 const PairData &di = pd[i];
                 const Real hi = m_h[i];
-                const Real support2 = support * support;
                 // Every j with r < support max(h_i, h_j), once: from the main grid those within
                 // support max(h_i, h_big), from the coarse grid the large-h ones beyond that.
                 const Real radius = support * std::max(hi, h_big);
