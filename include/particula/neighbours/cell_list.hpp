@@ -19,7 +19,6 @@
 
 #include "particula/core/box.hpp"
 #include "particula/core/error.hpp"
-#include "particula/core/huge_page_allocator.hpp"
 #include "particula/core/types.hpp"
 #include "particula/core/vec.hpp"
 
@@ -52,7 +51,7 @@ public:
 
     /// Indices of the particles sorted by cell (row-major, axis 0 fastest), by index within a
     /// cell: apply it to every particle array for locality.
-    const ParticleVector<std::size_t> &sorted_order() const { return m_order; }
+    const std::vector<std::size_t> &sorted_order() const { return m_order; }
 
     /// Calls f(j, dx) for every particle j (including the query particle itself) with
     /// |dx| < radius, where dx = box.separation(xi, x[j]) is the minimum image.  A callback that
@@ -104,9 +103,9 @@ private:
     std::array<Real, 3> m_side{1, 1, 1};
     std::array<Real, 3> m_inv_side{1, 1, 1};
     std::array<Real, 3> m_length{1, 1, 1};
-    ParticleVector<std::size_t> m_start; // cell c holds m_order[m_start[c] .. m_start[c+1])
-    ParticleVector<std::size_t> m_order;
-    ParticleVector<std::size_t> m_cell; // scratch: cell of each particle
+    std::vector<std::size_t> m_start; // cell c holds m_order[m_start[c] .. m_start[c+1])
+    std::vector<std::size_t> m_order;
+    std::vector<std::size_t> m_cell; // scratch: cell of each particle
     // Per periodic axis: every particle lies inside [lo, hi) there, so that a cell's image shift
     // is the same for all its particles (the fast path of the query).
     std::array<bool, 3> m_inside{false, false, false};

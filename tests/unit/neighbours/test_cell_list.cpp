@@ -95,7 +95,7 @@ template <int D>
 void check_order(const CellList<D> &cl, std::size_t np) {
     const auto &order = cl.sorted_order();
     ASSERT_EQ(order.size(), np);
-    std::vector<std::size_t> seen(order.begin(), order.end());
+    std::vector<std::size_t> seen(order);
     std::sort(seen.begin(), seen.end());
     for (std::size_t i = 0; i < np; ++i) ASSERT_EQ(seen[i], i) << "not a permutation";
     // the cells partition the order, in order

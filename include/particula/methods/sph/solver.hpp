@@ -26,7 +26,6 @@
 
 #include "particula/core/box.hpp"
 #include "particula/core/error.hpp"
-#include "particula/core/huge_page_allocator.hpp"
 #include "particula/core/vec.hpp"
 #include "particula/methods/sph/settings.hpp"
 
@@ -85,11 +84,11 @@ public:
             if ((m_boundary[std::size_t(a)] == Boundary::periodic) !=
                 m_box.periodic[std::size_t(a)])
                 throw InputError("sph: box periodicity and boundary kinds disagree");
-        m_x.assign(init.x.begin(), init.x.end());
-        m_v.assign(init.v.begin(), init.v.end());
-        m_m.assign(init.m.begin(), init.m.end());
-        m_e.assign(init.e.begin(), init.e.end());
-        m_h.assign(init.h.begin(), init.h.end());
+        m_x = std::move(init.x);
+        m_v = std::move(init.v);
+        m_m = std::move(init.m);
+        m_e = std::move(init.e);
+        m_h = std::move(init.h);
         m_id.resize(m_n);
         std::iota(m_id.begin(), m_id.end(), ParticleId(1));
         for (std::size_t i = 0; i < m_n; ++i) {
@@ -358,7 +357,8 @@ private:
             if (k < m_n) perm.push_back(k);
         if (perm.size() != m_n) return;
         auto apply = [&](auto &col) {
-            std::decay_t<decltype(col)> out(m_n);
+            using T = typename std::decay_t<decltype(col)>::value_type;
+            std::vector<T> out(m_n);
             const auto n = static_cast<std::ptrdiff_t>(m_n);
 #pragma omp parallel for schedule(static) if (m_n > light_threshold)
             for (std::ptrdiff_t i = 0; i < n; ++i) out[std::size_t(i)] = col[perm[std::size_t(i)]];
@@ -1039,34 +1039,34 @@ private:
     Box<D> m_box;
     std::array<Boundary, D> m_boundary;
     std::size_t m_n = 0; ///< real particles; entries beyond are mirror particles
-    ParticleVector<Vec<D>> m_x, m_v, m_a, m_v_half;
-    ParticleVector<Real> m_m, m_e, m_e_half, m_h, m_rho, m_omega, m_p, m_c, m_de, m_vsig;
-    ParticleVector<Real> m_divv, m_curlv, m_divv_old, m_alpha, m_balsara, m_visc;
-    ParticleVector<Real> m_alpha_u, m_lapu; ///< conductivity switch and its |lap u| source
-    ParticleVector<ParticleId> m_id;
-    ParticleVector<std::size_t> m_source;
-    ParticleVector<PairData> m_pair;
+    std::vector<Vec<D>> m_x, m_v, m_a, m_v_half;
+    std::vector<Real> m_m, m_e, m_e_half, m_h, m_rho, m_omega, m_p, m_c, m_de, m_vsig;
+    std::vector<Real> m_divv, m_curlv, m_divv_old, m_alpha, m_balsara, m_visc;
+    std::vector<Real> m_alpha_u, m_lapu; ///< conductivity switch and its |lap u| source
+    std::vector<ParticleId> m_id;
+    std::vector<std::size_t> m_source;
+    std::vector<PairData> m_pair;
     std::vector<Candidates> m_scratch;
     // Candidate lists of the last density loop: per thread, and per particle where it lies.
     /// One thread's index list, on cache lines of its own: the threads append to their lists
     /// all the time, and vector headers side by side would share a line (false sharing).
-    struct alignas(64) IndexList : ParticleVector<std::uint32_t> {};
+    struct alignas(64) IndexList : std::vector<std::uint32_t> {};
     std::vector<IndexList> m_nb;
-    ParticleVector<std::uint32_t> m_nb_thread, m_nb_count;
-    ParticleVector<std::size_t> m_nb_begin;
-    ParticleVector<Real> m_nb_radius;
+    std::vector<std::uint32_t> m_nb_thread, m_nb_count;
+    std::vector<std::size_t> m_nb_begin;
+    std::vector<Real> m_nb_radius;
     // Verlet lists over several steps (see compute_density).
     std::vector<IndexList> m_vl;
-    ParticleVector<std::uint32_t> m_vl_thread, m_vl_count;
-    ParticleVector<std::size_t> m_vl_begin;
-    ParticleVector<Real> m_vl_radius;
-    ParticleVector<Vec<D>> m_x_ref;
+    std::vector<std::uint32_t> m_vl_thread, m_vl_count;
+    std::vector<std::size_t> m_vl_begin;
+    std::vector<Real> m_vl_radius;
+    std::vector<Vec<D>> m_x_ref;
     Real m_skin = 0;
     bool m_verlet_valid = false;
     S m_search;
     S m_search_big; ///< only the particles with a large h
-    ParticleVector<std::size_t> m_big_index;
-    ParticleVector<Vec<D>> m_x_big;
+    std::vector<std::size_t> m_big_index;
+    std::vector<Vec<D>> m_x_big;
     Real m_t = 0;
     Real m_dt_next = 0;
     long m_step = 0;
