@@ -38,6 +38,9 @@ void BM_SphStep(benchmark::State &state) {
     Settings s;
     s.eta = 1.2;
     Sim sim(lattice_box(n), s);
+    // One untimed step first: the first step touches the half-step arrays for the first time
+    // (page faults, tens of ms at 128^3, slower with more threads), which no later step does.
+    sim.step(1e9);
     double search = 0, density = 0, force = 0;
     std::size_t pairs = 0, steps = 0, iterations = 0, queries = 0;
     for (auto _ : state) {

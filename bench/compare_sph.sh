@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Side-by-side SPH step benchmark of two builds of bench_sph (e.g. an old commit and this one):
-# the binaries run alternately, REPS times at 32^3 and 64^3 and once at 128^3, with 1 and 2
-# threads, and the medians of every phase are printed.  The machines are shared and noisy, so
+# the binaries run alternately, REPS times at 32^3 and (REPS+1)/2 times at 64^3 and 128^3, with
+# 1 and 2 threads; the medians of every phase are printed, then the speed-up from 1 to 2 threads
+# (ratio of the median steps).  The machines are shared and noisy, so
 # compare the two columns of one run, not numbers of different runs.
 #   bench/compare_sph.sh OLD/bench_sph NEW/bench_sph [REPS=5] [OUT.csv]
 set -euo pipefail
@@ -11,11 +12,15 @@ run() { # label binary size threads min_time
   OMP_NUM_THREADS=$4 "$2" --benchmark_filter="BM_SphStep/$3/" --benchmark_min_time="$5" \
     --benchmark_format=csv 2>/dev/null | grep '^"BM_' | sed "s/^/$1,$3,$4,/" >>"$out"
 }
-for threads in 1 2; do
-  for ((r = 0; r < reps; ++r)); do run old "$old" 32 $threads 0.3; run new "$new" 32 $threads 0.3; done
-  for ((r = 0; r < (reps + 1) / 2; ++r)); do run old "$old" 64 $threads 0.3; run new "$new" 64 $threads 0.3; done
-  run old "$old" 128 $threads 0.01
-  run new "$new" 128 $threads 0.01
+# Sizes one after the other; within a size the thread counts and the builds alternate, so that
+# both the old/new ratio and the 1 -> 2 thread ratio compare runs minutes apart at most.
+for size in 32 64 128; do
+  n=$reps min=0.3
+  if [ $size -ne 32 ]; then n=$(((reps + 1) / 2)); fi
+  if [ $size -eq 128 ]; then min=0.01; fi
+  for ((r = 0; r < n; ++r)); do
+    for threads in 1 2; do run old "$old" $size $threads $min; run new "$new" $size $threads $min; done
+  done
 done
 python3 - "$out" <<'PY'
 import csv, statistics, sys
@@ -28,9 +33,11 @@ for line in open(sys.argv[1]):
     rows.setdefault((int(size), int(threads), label), []).append(fields)
 head = "N^3 threads build reps step_ms search_ms density_ms force_ms updates/s/core"
 print(head)
+medians = {}
 for key in sorted(rows):
     runs = rows[key]
     step = statistics.median(float(f[2]) for f in runs)
+    medians[key] = step
     # counters: ..., density_s, [force_queries,] force_s, h_sweeps, interactions, neighbours,
     # particles, search_s, threads, updates_per_s_per_core (last)
     def counter(f, name_from_end):
@@ -41,4 +48,8 @@ for key in sorted(rows):
     force = statistics.median(counter(f, 8) for f in runs)
     print(f"{key[0]:4d} {key[1]:7d} {key[2]:>5s} {len(runs):4d} {step:9.1f} {1e3*search:9.2f} "
           f"{1e3*density:10.1f} {1e3*force:8.1f} {upd:14.3g}")
+print("N^3 build speed-up_1_to_2_threads")
+for size, threads, label in sorted(medians):
+    if threads == 1 and (size, 2, label) in medians:
+        print(f"{size:4d} {label:>5s} {medians[(size, 1, label)] / medians[(size, 2, label)]:6.2f}")
 PY
