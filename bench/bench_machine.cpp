@@ -32,9 +32,10 @@ void BM_ComputeBound(benchmark::State &state) {
     }
     benchmark::DoNotOptimize(checksum);
     state.counters["threads"] = omp_get_max_threads();
-    state.counters["flops"] =
-        benchmark::Counter(64.0 * double(total) * double(state.iterations()),
-                           benchmark::Counter::kIsRate);
+    // work_per_s: floating-point operations per second here, bytes per second below (one name,
+    // so that the CSV output has the same columns for both).
+    state.counters["work_per_s"] = benchmark::Counter(
+        64.0 * double(total) * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_MemoryBound(benchmark::State &state) {
@@ -50,7 +51,7 @@ void BM_MemoryBound(benchmark::State &state) {
         benchmark::DoNotOptimize(sum);
     }
     state.counters["threads"] = omp_get_max_threads();
-    state.counters["bytes_per_s"] = benchmark::Counter(
+    state.counters["work_per_s"] = benchmark::Counter(
         double(n * sizeof(double)) * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
