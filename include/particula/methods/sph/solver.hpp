@@ -72,6 +72,8 @@ public:
     /// m_nb_thread values from here on name a thread's Verlet lists rather than its kept
     /// candidate lists.
     static constexpr std::uint32_t from_verlet = 1u << 16;
+    /// Columns of this many cells across for the order of the pair loops (build_walk).
+    static constexpr std::size_t walk_tile = 8;
 
     Solver(InitialData<D> init, const Settings &settings)
         : m_set(settings), m_box(init.box), m_boundary(init.boundary) {
@@ -431,6 +433,29 @@ private:
                m_nb_begin[i];
     }
 
+    /// The order in which the pair loops visit the real particles: cell by cell, the cells in
+    /// columns of walk_tile x walk_tile cells across axes 0 and 1, each column swept along
+    /// axis 2.  A row-major sweep touches three planes of cells at a time (about 20 MB of
+    /// neighbour data at 128^3, more than a core's share of the L3 cache); a column touches
+    /// (walk_tile + 2)^2 x 3 cells.  The storage stays row-major, so the cell list's runs of
+    /// cells along axis 0 stay contiguous; each particle's sums do not depend on the order.
+    void build_walk() {
+        std::array<std::size_t, 3> nc{1, 1, 1};
+        const auto per_axis = m_search.cells_per_axis();
+        for (int a = 0; a < D; ++a) nc[std::size_t(a)] = per_axis[std::size_t(a)];
+        m_walk.clear();
+        m_walk.reserve(m_n);
+        for (std::size_t ty = 0; ty < nc[1]; ty += walk_tile)
+            for (std::size_t tx = 0; tx < nc[0]; tx += walk_tile)
+                for (std::size_t iz = 0; iz < nc[2]; ++iz)
+                    for (std::size_t iy = ty; iy < std::min(ty + walk_tile, nc[1]); ++iy)
+                        for (std::size_t ix = tx; ix < std::min(tx + walk_tile, nc[0]); ++ix)
+                            for (std::size_t j :
+                                 m_search.cell_particles((iz * nc[1] + iy) * nc[0] + ix))
+                                if (j < m_n) m_walk.push_back(std::uint32_t(j));
+        PARTICULA_ASSERT(m_walk.size() == m_n);
+    }
+
     /// The median smoothing length of the real particles, from at most 4096 evenly spaced
     /// ones (it only sizes the cells and picks the large-h particles, so a sample will do).
     Real median_h() const {
@@ -505,6 +530,8 @@ private:
         m_stats.lists_rebuilt = m_stats.lists_rebuilt || rebuild;
         m_stats.lists_reused = m_stats.lists_reused || use_verlet;
         const auto [period, half_period] = minimum_image();
+        build_walk();
+        const std::uint32_t *walk = m_walk.data();
 #pragma omp parallel reduction(+ : pairs, iterations) if (m_n > parallel_threshold)
         {
             const auto thread = std::size_t(omp_get_thread_num());
@@ -516,7 +543,7 @@ private:
             auto &c = m_scratch[thread];
 #pragma omp for schedule(dynamic, 64)
             for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
-                const auto i = std::size_t(ii);
+                const auto i = std::size_t(walk[ii]);
                 Real h = m_h[i];
                 const Real mi = m_m[i];
                 const Vec<D> xi = m_x[i], vi = m_v[i];
@@ -893,12 +920,13 @@ private:
         const Real support2 = support * support;
         const PairData *pd = m_pair.data();
         const auto [period, half_period] = minimum_image();
+        const std::uint32_t *walk = m_walk.data();
 #pragma omp parallel reduction(+ : pairs, queries) reduction(min : dt_min) if (m_n > parallel_threshold)
         {
             auto &c = m_scratch[std::size_t(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 64)
             for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
-                const auto i = std::size_t(ii);
+                const auto i = std::size_t(walk[ii]);
                 const PairData &di = pd[i];
                 const Real hi = m_h[i];
                 // Every j with r < support max(h_i, h_j), once: from the main grid those within
@@ -1046,6 +1074,7 @@ private:
     std::vector<ParticleId> m_id;
     std::vector<std::size_t> m_source;
     std::vector<PairData> m_pair;
+    std::vector<std::uint32_t> m_walk; ///< visiting order of the pair loops (build_walk)
     std::vector<Candidates> m_scratch;
     // Candidate lists of the last density loop: per thread, and per particle where it lies.
     /// One thread's index list, on cache lines of its own: the threads append to their lists
