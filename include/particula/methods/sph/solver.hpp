@@ -456,6 +456,15 @@ private:
         PARTICULA_ASSERT(m_walk.size() == m_n);
     }
 
+    /// Particles per piece of work in the pair loops: large pieces, so that each thread sweeps
+    /// a region of its own (with pieces of 64 the threads took turns in one region, and each
+    /// core's cache fetched all of it: 64^3 with 2 threads about 4% slower than with 1024), but
+    /// at least 16 per thread for the balance.
+    int pair_chunk() const {
+        const auto threads = std::size_t(std::max(1, omp_get_max_threads()));
+        return int(std::clamp<std::size_t>(m_n / (16 * threads), 64, 1024));
+    }
+
     /// The median smoothing length of the real particles, from at most 4096 evenly spaced
     /// ones (it only sizes the cells and picks the large-h particles, so a sample will do).
     Real median_h() const {
@@ -532,6 +541,7 @@ private:
         const auto [period, half_period] = minimum_image();
         build_walk();
         const std::uint32_t *walk = m_walk.data();
+        const int chunk = pair_chunk();
 #pragma omp parallel reduction(+ : pairs, iterations) if (m_n > parallel_threshold)
         {
             const auto thread = std::size_t(omp_get_thread_num());
@@ -541,7 +551,7 @@ private:
             // The candidates of one particle, one array per quantity, so that the sweeps over
             // them vectorise: index, separation x_i - x_j, r^2 then r, 1/r, m_j, v_j - v_i.
             auto &c = m_scratch[thread];
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(dynamic, chunk)
             for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
                 const auto i = std::size_t(walk[ii]);
                 Real h = m_h[i];
@@ -921,10 +931,11 @@ private:
         const PairData *pd = m_pair.data();
         const auto [period, half_period] = minimum_image();
         const std::uint32_t *walk = m_walk.data();
+        const int chunk = pair_chunk();
 #pragma omp parallel reduction(+ : pairs, queries) reduction(min : dt_min) if (m_n > parallel_threshold)
         {
             auto &c = m_scratch[std::size_t(omp_get_thread_num())];
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(dynamic, chunk)
             for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
                 const auto i = std::size_t(walk[ii]);
                 const PairData &di = pd[i];
