@@ -116,7 +116,7 @@ public:
                                                                             : m_set.alpha_min);
         m_divv_old.assign(m_n, 0);
         m_alpha_u.assign(m_n, m_set.conductivity_switch ? Real(0) : m_set.alpha_u);
-        compute_forces(Real(0));
+        compute_forces();
         if (m_set.viscosity_switch == ViscositySwitch::cullen_dehnen) m_divv_old = m_divv;
         check_finite();
     }
@@ -197,7 +197,7 @@ public:
         m_t = (m_t + dt >= t_stop) ? t_stop : m_t + dt;
         ++m_step;
         if (m_set.sort_every > 0 && m_step % m_set.sort_every == 0) m_sort_pending = true;
-        compute_forces(dt);
+        compute_forces();
 #pragma omp parallel for schedule(static) if (m_n > light_threshold)
         for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
             const auto i = std::size_t(ii);
@@ -652,15 +652,14 @@ private:
                             sc2 += g * (dv0[k] * dx1[k] - dv1[k] * dx0[k]);
                         }
                     }
-                    Real inv_hd = inv_h;
-                    for (int a = 1; a < D; ++a) inv_hd *= inv_h;
+                    const Real inv_hd = pow_d(inv_h);
                     rho_s = K::sigma() * sf * inv_hd;
                     dwdh_sum = -K::sigma() * sdf * inv_hd * inv_h;
                     const Real gnorm = K::sigma() * inv_hd * inv_h;
                     divv = sdv * gnorm;
                     curl = {sc0 * gnorm, sc1 * gnorm, sc2 * gnorm};
                     pairs_here = inside;
-                    const Real rho_h = mi * std::pow(m_set.eta / h, Real(D));
+                    const Real rho_h = mi * pow_d(m_set.eta / h);
                     const Real f = rho_s - rho_h;
                     const Real fp = dwdh_sum + Real(D) * rho_h / h;
                     if (f < 0)
@@ -803,7 +802,7 @@ private:
         return t;
     }
 
-    void compute_forces(Real dt) {
+    void compute_forces() {
         const Real support = K::support;
         m_stats.ghost_passes = 0;
         m_stats.search_seconds = m_stats.density_seconds = m_stats.force_seconds = 0;
@@ -872,7 +871,6 @@ private:
             m_visc[i] = m_alpha[i] * b;
         }
         copy_to_ghosts();
-        (void)dt;
         const bool gradh = m_set.scheme == Scheme::gradh;
         // Per-particle factors of the pair terms, so that the pair loop divides only by r and
         // by the mean density: 1/h, sigma/h^(D+1) (grad W = df(r/h) sigma/h^(D+1) dx/r) and
@@ -904,8 +902,7 @@ private:
         m_a.resize(m_n);
         m_de.resize(m_n);
         m_vsig.resize(m_n);
-        Real hmax_all = 0;
-        hmax_all = max_h(total);
+        const Real hmax_all = max_h(total);
         // Particles with h above h_big are also put in a coarse grid of their own.
         const Real h_big = std::min(hmax_all, gather_factor * median_h());
         m_big_index.clear();
