@@ -10,7 +10,7 @@ old=$1 new=$2 reps=${3:-5} out=${4:-compare_sph.csv}
 : >"$out"
 run() { # label binary size threads min_time
   OMP_NUM_THREADS=$4 "$2" --benchmark_filter="BM_SphStep/$3/" --benchmark_min_time="$5" \
-    --benchmark_format=csv 2>/dev/null | grep '^"BM_' | sed "s/^/$1,$3,$4,/" >>"$out"
+    --benchmark_format=csv 2>/dev/null | grep -E '^(name|"BM_)' | sed "s/^/$1,$3,$4,/" >>"$out"
 }
 # Sizes one after the other; within a size the thread counts and the builds alternate, so that
 # both the old/new ratio and the 1 -> 2 thread ratio compare runs minutes apart at most.
@@ -25,27 +25,25 @@ done
 python3 - "$out" <<'PY'
 import csv, statistics, sys
 rows = {}
-names = None
+column = []
 for line in open(sys.argv[1]):
     label, size, threads, rest = line.rstrip("\n").split(",", 3)
     fields = next(csv.reader([rest]))
-    # Google Benchmark's CSV columns; the counters follow in alphabetical order.
-    rows.setdefault((int(size), int(threads), label), []).append(fields)
+    if fields[0] == "name":  # Google Benchmark's header row, before each run's row
+        column = fields
+        continue
+    rows.setdefault((int(size), int(threads), label), []).append(dict(zip(column, fields)))
 head = "N^3 threads build reps step_ms search_ms density_ms force_ms updates/s/core"
 print(head)
 medians = {}
 for key in sorted(rows):
     runs = rows[key]
-    step = statistics.median(float(f[2]) for f in runs)
+    def med(name):
+        return statistics.median(float(f[name]) for f in runs)
+    step = med("real_time")
     medians[key] = step
-    # counters: ..., density_s, [force_queries,] force_s, h_sweeps, interactions, neighbours,
-    # particles, search_s, threads, updates_per_s_per_core (last)
-    def counter(f, name_from_end):
-        return float(f[len(f) - name_from_end])
-    upd = statistics.median(counter(f, 1) for f in runs)
-    search = statistics.median(counter(f, 3) for f in runs)
-    density = statistics.median(float(f[10]) for f in runs)
-    force = statistics.median(counter(f, 8) for f in runs)
+    upd, search = med("updates_per_s_per_core"), med("search_s")
+    density, force = med("density_s"), med("force_s")
     print(f"{key[0]:4d} {key[1]:7d} {key[2]:>5s} {len(runs):4d} {step:9.1f} {1e3*search:9.2f} "
           f"{1e3*density:10.1f} {1e3*force:8.1f} {upd:14.3g}")
 print("N^3 build speed-up_1_to_2_threads")
