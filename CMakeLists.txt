@@ -13,16 +13,16 @@ endif()
 option(PARTICULA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PARTICULA_BUILD_BENCH "Build the Google Benchmark programs in bench/" OFF)
 option(PARTICULA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# Like SWIFT's and GROMACS's builds, the SPH engine is compiled for the CPU it is built on by
-# default (its pair loops are written to vectorise: AVX2/AVX-512 instead of SSE2).  OFF gives a
-# binary for any x86-64.  Only the SPH targets take the flag (PARTICULA_NATIVE_FLAGS).
-option(PARTICULA_NATIVE "Compile the SPH engine for the host CPU (-march=native)" ON)
-set(PARTICULA_NATIVE_FLAGS "")
+# Like SWIFT's and GROMACS's builds, particula is compiled for the CPU it is built on by default
+# (the SPH pair loops are written to vectorise: AVX2/AVX-512 instead of SSE2).  OFF gives a
+# binary for any x86-64.  The flag applies to every target, so that no inline function or
+# template (the kernels, the cell list, the SPH engine) is compiled for two instruction sets.
+option(PARTICULA_NATIVE "Compile for the host CPU (-march=native)" ON)
 if(PARTICULA_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native PARTICULA_HAS_MARCH_NATIVE)
   if(PARTICULA_HAS_MARCH_NATIVE)
-    set(PARTICULA_NATIVE_FLAGS -march=native)
+    add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-march=native>)
   endif()
 endif()
 

@@ -1,2 +1,8 @@
 particula_add_module(NAME sph DIR methods/sph DEPENDS particula::core particula::kernels particula::neighbours particula::exact particula::io OpenMP::OpenMP_CXX)
-target_compile_options(particula_sph PRIVATE ${PARTICULA_NATIVE_FLAGS})
+# The engine (engine/*.hpp) is private to the method: the library's sources include it, and the
+# tests and benchmarks that drive it directly link particula::sph_engine.
+target_include_directories(particula_sph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(particula_sph_engine INTERFACE)
+add_library(particula::sph_engine ALIAS particula_sph_engine)
+target_include_directories(particula_sph_engine INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(particula_sph_engine INTERFACE particula_sph)

@@ -8,7 +8,7 @@
 
 #include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/simulation.hpp"
-#include "particula/methods/sph/solver.hpp"
+#include "engine/solver.hpp"
 #include "particula/neighbours/cell_list.hpp"
 
 namespace particula::sph {

@@ -1,1 +1,1 @@
-particula_add_tests(LABEL slow DEPENDS particula::sph TIMEOUT 3600)
+particula_add_tests(LABEL slow DEPENDS particula::sph_engine TIMEOUT 3600)

@@ -1,1 +1,1 @@
-particula_add_tests(LABEL unit DEPENDS particula::sph)
+particula_add_tests(LABEL unit DEPENDS particula::sph_engine)

@@ -1,1 +1,1 @@
-particula_add_tests(LABEL verification DEPENDS particula::sph)
+particula_add_tests(LABEL verification DEPENDS particula::sph_engine)

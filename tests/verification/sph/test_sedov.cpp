@@ -8,7 +8,7 @@
 #include "particula/exact/sedov.hpp"
 #include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/initial.hpp"
-#include "particula/methods/sph/solver.hpp"
+#include "engine/solver.hpp"
 #include "particula/neighbours/cell_list.hpp"
 
 using namespace particula;

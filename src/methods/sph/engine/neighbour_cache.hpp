@@ -1,0 +1,221 @@
+#pragma once
+// What the SPH engine keeps of its neighbour searches between the loops and the steps: the
+// cell lists (one for the bulk, one for the few particles with a large h), the order in which
+// the pair loops visit the particles, each particle's candidate list from the density loop
+// (for the force loop), and the Verlet lists reused over several steps.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <omp.h>
+
+#include "engine/candidates.hpp"
+#include "particula/core/box.hpp"
+#include "particula/core/error.hpp"
+#include "particula/core/vec.hpp"
+
+namespace particula::sph::engine {
+
+/// Whether the density loop builds, walks or ignores the Verlet lists in this step.
+struct VerletPlan {
+    bool rebuild = false;
+    bool reuse = false;
+    Real max_disp = 0; ///< largest displacement since the lists were built
+};
+
+template <int D, class S>
+class NeighbourCache {
+public:
+    /// Entries of list_owner from here on name a thread's Verlet lists rather than its kept
+    /// candidate lists.
+    static constexpr std::uint32_t from_verlet = 1u << 16;
+    /// Columns of this many cells across for the order of the pair loops (build_walk).
+    static constexpr std::size_t walk_tile = 8;
+
+    /// One thread's index list, on cache lines of its own: the threads append to their lists
+    /// all the time, and vector headers side by side would share a line (false sharing).
+    struct alignas(64) IndexList : std::vector<std::uint32_t> {};
+
+    S grid;     ///< cell list of every particle (real and mirror)
+    S big_grid; ///< only the particles with a large h
+    std::vector<std::size_t> big_index;
+    std::vector<Vec<D>> x_big;
+
+    /// Sizes the per-thread and per-particle arrays of the density loop.
+    void prepare(std::size_t n) {
+        m_kept.resize(std::size_t(std::max(1, omp_get_max_threads())));
+        m_scratch.resize(m_kept.size());
+        m_owner.resize(n);
+        m_begin.resize(n);
+        m_count.resize(n);
+        m_radius.resize(n);
+    }
+    Candidates<D> &scratch(std::size_t thread) { return m_scratch[thread]; }
+    const Candidates<D> &scratch(std::size_t thread) const { return m_scratch[thread]; }
+
+    /// Verlet lists: candidates within the gather radius plus a skin at the positions x_ref,
+    /// valid while the particles have moved less than the skin allows.  They are rebuilt when
+    /// half the skin is used up and after a reordering; not used with mirror particles (their
+    /// set changes every step).
+    VerletPlan plan_verlet(std::span<const Vec<D>> x, const Box<D> &box, bool usable,
+                           Real skin_length, bool parallel) {
+        VerletPlan plan;
+        const std::size_t n = x.size();
+        if (usable && m_verlet_valid) {
+            Real max_disp = 0;
+            const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) reduction(max : max_disp) if (parallel)
+            for (std::ptrdiff_t i = 0; i < count; ++i) {
+                const auto k = std::size_t(i);
+                max_disp = std::max(max_disp, norm2(box.separation(x[k], m_x_ref[k])));
+            }
+            plan.max_disp = std::sqrt(max_disp);
+        }
+        plan.rebuild = usable && (!m_verlet_valid || 4 * plan.max_disp > m_skin);
+        plan.reuse = usable && m_verlet_valid && !plan.rebuild;
+        if (plan.rebuild) {
+            plan.max_disp = 0;
+            m_skin = skin_length;
+            m_vl.resize(std::max(m_vl.size(), m_kept.size()));
+            m_vl_thread.resize(n);
+            m_vl_begin.resize(n);
+            m_vl_count.resize(n);
+            m_vl_radius.assign(n, 0);
+        }
+        return plan;
+    }
+    Real skin() const { return m_skin; }
+    /// After a density loop that rebuilt the lists: their reference positions.
+    void lists_built(std::span<const Vec<D>> x) {
+        m_x_ref.assign(x.begin(), x.end());
+        m_verlet_valid = true;
+    }
+    /// The particles were reordered: the lists hold the old indices.
+    void invalidate() { m_verlet_valid = false; }
+
+    /// At the start of a thread's share of the density loop.
+    void begin_thread(std::size_t thread, bool rebuild) {
+        m_kept[thread].clear();
+        if (rebuild) m_vl[thread].clear();
+    }
+    /// Radius within which particle i's Verlet list is complete (0 before it is built).
+    Real verlet_radius(std::size_t i) const { return m_vl_radius[i]; }
+    /// Particle i's Verlet list.
+    std::span<const std::uint32_t> verlet_list(std::size_t i) const {
+        return {m_vl[m_vl_thread[i]].data() + m_vl_begin[i], m_vl_count[i]};
+    }
+    /// Builds particle i's Verlet list in the thread's storage: every particle within `radius`
+    /// of xi, in the grid's order; calls take(j, dx, r2) for each.
+    template <class Take>
+    void build_verlet_list(std::size_t i, std::size_t thread, const Vec<D> &xi, Real radius,
+                           Take &&take) {
+        auto &vl = m_vl[thread];
+        m_vl_thread[i] = std::uint32_t(thread);
+        m_vl_begin[i] = vl.size();
+        m_vl_radius[i] = radius;
+        grid.for_each_neighbour(xi, radius, [&](std::size_t j, const Vec<D> &dx, Real r2) {
+            vl.push_back(std::uint32_t(j));
+            take(j, dx, r2);
+        });
+        m_vl_count[i] = std::uint32_t(vl.size() - m_vl_begin[i]);
+    }
+
+    /// The force loop's candidates of particle i are its Verlet list: every particle now within
+    /// its radius less twice the largest displacement is in it.  (Walking the list itself
+    /// rather than a copy of the candidates saves a copy of every list each step.)
+    void keep_verlet(std::size_t i, Real max_disp) {
+        m_owner[i] = from_verlet + m_vl_thread[i];
+        m_begin[i] = m_vl_begin[i];
+        m_count[i] = m_vl_count[i];
+        m_radius[i] = (m_vl_radius[i] - 2 * max_disp) * (1 - Real(1e-12));
+    }
+    /// The force loop's candidates of particle i are a copy of the first `count` of c, complete
+    /// within `radius`.
+    void keep_candidates(std::size_t i, std::size_t thread, const Candidates<D> &c,
+                         std::size_t count, Real radius) {
+        auto &kept = m_kept[thread];
+        m_owner[i] = std::uint32_t(thread);
+        m_begin[i] = kept.size();
+        m_count[i] = std::uint32_t(count);
+        m_radius[i] = radius;
+        kept.insert(kept.end(), c.j.begin(), c.j.begin() + std::ptrdiff_t(count));
+    }
+    /// Radius within which particle i's kept candidates are complete.
+    Real kept_radius(std::size_t i) const { return m_radius[i]; }
+    /// Particle i's kept candidates (its Verlet list or the copy).
+    const std::uint32_t *kept_list(std::size_t i) const {
+        const std::uint32_t src = m_owner[i];
+        return (src >= from_verlet ? m_vl[src - from_verlet].data() : m_kept[src].data()) +
+               m_begin[i];
+    }
+    std::size_t kept_count(std::size_t i) const { return m_count[i]; }
+
+    /// The order in which the pair loops visit the n real particles: cell by cell, the cells in
+    /// columns of walk_tile x walk_tile cells across axes 0 and 1, each column swept along axis
+    /// 2.  A row-major sweep touches three planes of cells at a time, a column (walk_tile + 2)^2
+    /// x 3 cells; the storage stays row-major, so the cell list's runs of cells along axis 0
+    /// stay contiguous.  Each particle's sums do not depend on the order.
+    void build_walk(std::size_t n) {
+        std::array<std::size_t, 3> nc{1, 1, 1};
+        const auto per_axis = grid.cells_per_axis();
+        for (int a = 0; a < D; ++a) nc[std::size_t(a)] = per_axis[std::size_t(a)];
+        m_walk.clear();
+        m_walk.reserve(n);
+        for (std::size_t ty = 0; ty < nc[1]; ty += walk_tile)
+            for (std::size_t tx = 0; tx < nc[0]; tx += walk_tile)
+                for (std::size_t iz = 0; iz < nc[2]; ++iz)
+                    for (std::size_t iy = ty; iy < std::min(ty + walk_tile, nc[1]); ++iy)
+                        for (std::size_t ix = tx; ix < std::min(tx + walk_tile, nc[0]); ++ix)
+                            for (std::size_t j :
+                                 grid.cell_particles((iz * nc[1] + iy) * nc[0] + ix))
+                                if (j < n) m_walk.push_back(std::uint32_t(j));
+        PARTICULA_ASSERT(m_walk.size() == n);
+    }
+    const std::uint32_t *walk() const { return m_walk.data(); }
+
+    /// Particles per piece of work in the pair loops: large pieces, so that each thread sweeps
+    /// a region of its own, but at least 16 per thread for the balance.
+    static int pair_chunk(std::size_t n) {
+        const auto threads = std::size_t(std::max(1, omp_get_max_threads()));
+        return int(std::clamp<std::size_t>(n / (16 * threads), 64, 1024));
+    }
+
+    /// Puts the particles with h above h_big into the coarse grid of cells `cell` wide;
+    /// false if there are none.
+    bool build_big_grid(std::span<const Vec<D>> x, std::span<const Real> h, Real h_big,
+                        const Box<D> &box, Real cell) {
+        big_index.clear();
+        x_big.clear();
+        for (std::size_t j = 0; j < x.size(); ++j)
+            if (h[j] > h_big) {
+                big_index.push_back(j);
+                x_big.push_back(x[j]);
+            }
+        if (big_index.empty()) return false;
+        big_grid.build(std::span<const Vec<D>>(x_big.data(), x_big.size()), box, cell);
+        return true;
+    }
+
+private:
+    std::vector<std::uint32_t> m_walk;
+    std::vector<Candidates<D>> m_scratch;
+    // Candidate lists of the last density loop: per thread, and per particle where it lies.
+    std::vector<IndexList> m_kept;
+    std::vector<std::uint32_t> m_owner, m_count;
+    std::vector<std::size_t> m_begin;
+    std::vector<Real> m_radius;
+    // Verlet lists over several steps.
+    std::vector<IndexList> m_vl;
+    std::vector<std::uint32_t> m_vl_thread, m_vl_count;
+    std::vector<std::size_t> m_vl_begin;
+    std::vector<Real> m_vl_radius;
+    std::vector<Vec<D>> m_x_ref;
+    Real m_skin = 0;
+    bool m_verlet_valid = false;
+};
+
+} // namespace particula::sph::engine
