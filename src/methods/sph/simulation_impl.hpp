@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "particula/core/error_norms.hpp"
 #include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/simulation.hpp"
 #include "engine/solver.hpp"
@@ -83,8 +84,9 @@ public:
         return t;
     }
 
-    /// L1 = mean over particles of |f_i - f_exact(x_i)| (PySPH's convention), L2 the root mean
-    /// square, Linf the maximum; x_i is the x coordinate (tubes) or the distance to the centre.
+    /// L1 = mean over particles of |f_i - f_exact(x_i)| (PySPH's convention: ErrorNorms with
+    /// weights 1/N), L2 the root mean square, Linf the maximum; x_i is the x coordinate (tubes)
+    /// or the distance to the centre.
     std::vector<FieldError> errors() const override {
         if (!m_exact.at) return {};
         const std::size_t n = m_solver.size();
@@ -96,27 +98,21 @@ public:
         const char *vname = m_exact.velocity == ExactSolution::Velocity::x        ? "vx"
                             : m_exact.velocity == ExactSolution::Velocity::radial ? "v"
                                                                                   : "vphi";
-        std::vector<FieldError> out{{"rho"}, {vname}};
+        std::vector<ErrorNorms> norms{ErrorNorms("rho"), ErrorNorms(vname)};
         if (m_exact.has_energy) {
-            out.push_back({"p"});
-            out.push_back({"e"});
+            norms.emplace_back("p");
+            norms.emplace_back("e");
         }
+        const Real weight = 1 / Real(n);
         for (std::size_t i = 0; i < n; ++i) {
             Real coord = 0, vel = 0;
             local_coordinates(x[i], v[i], coord, vel);
             const ExactState ex = m_exact.at(coord, time());
             const Real diff[4] = {rho[i] - ex.rho, vel - ex.v, p[i] - ex.p, e[i] - ex.e};
-            for (std::size_t k = 0; k < out.size(); ++k) {
-                const Real d = std::abs(diff[k]);
-                out[k].l1 += d;
-                out[k].l2 += d * d;
-                out[k].linf = std::max(out[k].linf, d);
-            }
+            for (std::size_t k = 0; k < norms.size(); ++k) norms[k].add(diff[k], weight);
         }
-        for (auto &f : out) {
-            f.l1 /= Real(n);
-            f.l2 = std::sqrt(f.l2 / Real(n));
-        }
+        std::vector<FieldError> out;
+        for (const auto &f : norms) out.push_back(f.result());
         return out;
     }
 

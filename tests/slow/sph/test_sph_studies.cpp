@@ -1,4 +1,5 @@
-// Long SPH studies (label slow): the figures of issue 5 that take minutes on two cores.
+// Long SPH studies (label slow): the convergence and blast figures of docs/methods/sph.md that
+// take minutes on two cores.
 #include <cmath>
 #include <vector>
 

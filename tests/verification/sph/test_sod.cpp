@@ -1,6 +1,7 @@
 // Sod's shock tube in 1D against the exact Riemann solution: L1 errors and their convergence.
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <fmt/format.h>
@@ -15,8 +16,11 @@ using namespace particula::sph;
 
 namespace {
 
+// NaN until the run reports the field: a field missing from errors() fails every comparison.
+constexpr Real missing = std::numeric_limits<Real>::quiet_NaN();
+
 struct SodResult {
-    Real l1_rho = 0, l1_v = 0, l1_p = 0, l1_e = 0;
+    Real l1_rho = missing, l1_v = missing, l1_p = missing, l1_e = missing;
     double seconds = 0;
     long steps = 0;
 };
@@ -48,6 +52,10 @@ SodResult run_sod(std::size_t count, const Settings &s, Real t_end = 0.2) {
         if (f.field == "p") res.l1_p = f.l1;
         if (f.field == "e") res.l1_e = f.l1;
     }
+    EXPECT_FALSE(std::isnan(res.l1_rho)) << "no density error reported";
+    EXPECT_FALSE(std::isnan(res.l1_v)) << "no velocity error reported";
+    EXPECT_FALSE(std::isnan(res.l1_p)) << "no pressure error reported";
+    EXPECT_FALSE(std::isnan(res.l1_e)) << "no internal energy error reported";
     return res;
 }
 
@@ -56,7 +64,7 @@ SodResult run_sod(std::size_t count, const Settings &s, Real t_end = 0.2) {
 TEST(SphSod, ObservedOrderOfTheDensityError) {
     // At a shock and a contact every shock-capturing scheme is first order in L1 (the smooth
     // rarefaction converges faster), so the observed order of the density error lies near 1:
-    // band [0.8, 1.5] per doubling (0.8 is the issue's floor).
+    // band [0.8, 1.5] per doubling.
     Settings s = sod_settings();
     s.eta = 1.0; // the case default in 1D for the B-splines (no lattice bias, docs/methods/sph.md)
     SodResult prev;
@@ -79,8 +87,8 @@ TEST(SphSod, ObservedOrderOfTheDensityError) {
 
 TEST(SphSod, PySphSetUp) {
     // PySPH's sod_shocktube set-up: x in [-0.5, 0.5], 640 | 80 equal-mass particles, t = 0.15.
-    // PySPH's grad-h scheme (mpm) reaches L1(rho) = 2.64e-3 there (issue 5, measured on this
-    // kind of machine); ours must be no larger.
+    // PySPH's grad-h scheme (mpm) reaches L1(rho) = 2.64e-3 there (python/compare_pysph.py,
+    // docs/methods/sph.md); ours must be no larger.
     Settings s = sod_settings();
     s.eta = 1.0;
     const SodResult r = run_sod(640, s, 0.15);
