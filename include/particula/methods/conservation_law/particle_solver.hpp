@@ -112,11 +112,13 @@ public:
     const SolverSettings &settings() const { return m_settings; }
 
 private:
-    /// Particle indices along the chain from the head (once round a periodic ring).
-    std::vector<std::size_t> chain_order() const;
+    // The implementation is spread over one file per job, named in each group below.  Where
+    // the shock treatments differ there is exactly one place, particle_solver_shocks.cpp: a
+    // further treatment adds an enumerator to ShockTreatment, a case to each of the four
+    // functions there, and its own file with what it does at a collision and on output.
 
     static constexpr std::size_t none = static_cast<std::size_t>(-1);
-    enum class EventKind : int { insert = 0, merge = 1, inflow_left = 2, inflow_right = 3 };
+    enum class EventKind : int { insert = 0, collision = 1, inflow_left = 2, inflow_right = 3 };
     struct Event {
         Real time;
         EventKind kind;
@@ -140,32 +142,68 @@ private:
     }
     bool has_next(std::size_t i) const { return m_next[i] != none; }
     bool has_prev(std::size_t i) const { return m_prev[i] != none; }
+    bool is_inflection(std::size_t i) const { return m_has_inflection && m_u[i] == m_ustar; }
 
+    // Setup (particle_solver.cpp): the flux on the data range, inflection particles, the chain.
+    flux::Curvature add_inflection_particles(std::vector<Real> &xs, std::vector<Real> &us,
+                                             Real umin, Real umax);
+    void link(const std::vector<Real> &xs, const std::vector<Real> &us);
+
+    // Storage and links (particle_solver_chain.cpp).
     std::size_t new_slot();
     void set_state(std::size_t i, Real x, Real u);
     void touch(std::size_t i) { ++m_version[i]; }
     void erase(std::size_t i);
     std::size_t insert_after(std::size_t i, Real x, Real u);
+    std::size_t insert_first(Real x, Real u); ///< a new head
+    /// Particle indices along the chain from the head (once round a periodic ring).
+    std::vector<std::size_t> chain_order() const;
+    /// Chain nodes in order; periodic: three periods around [lo, hi), with the ring's shock flags.
+    void chain(std::vector<Node> &nodes, std::vector<char> &flags) const;
 
+    // The event queue (particle_solver_events.cpp).
     void schedule_pair(std::size_t i);
     void schedule_inflow();
     bool valid(const Event &e) const;
     void move_to(Real t);
-    Real source_step(Real t_stop);
     void process(const Event &e);
+
+    // Where the shock treatments differ (particle_solver_shocks.cpp).
+    /// f'(u_i) > f'(u_j) for the neighbours i, j = next(i), `gap0` apart at t = 0.
+    void schedule_collision(std::size_t i, std::size_t j, Real gap0);
+    /// A scheduled collision of i and next(i) has come.
+    void collide(std::size_t i);
+    /// The single-valued solution with the shocks located, before clipping to [lo, hi].
+    std::vector<Node> located_solution() const;
+    /// The ShockFlags of the particles in `order`.
+    std::vector<Real> shock_flags(const std::vector<std::size_t> &order) const;
+
+    // Merging (particle_solver_merge.cpp), the special merge at an inflection point
+    // (particle_solver_inflection.cpp) and the merge treatment's shock location
+    // (particle_solver_reconstruction.cpp).
     void merge(std::size_t i);
-    void inflection_merge(std::size_t i); ///< i carries u* and collides with next(i)
-    bool is_inflection(std::size_t i) const { return m_has_inflection && m_u[i] == m_ustar; }
-    void split(std::size_t i); ///< insert a particle in the middle of the gap after i
-    void prune_ends();
     Real solve_merge(Real xp, Real up, bool with_p, Real xm, Real xq, Real uq, bool with_q,
                      Real area, Real ui, Real uj) const;
-
-    /// Chain nodes in order; periodic: three periods around [lo, hi), with the ring's shock flags
-    /// and, for track, the envelope functional G at each node.
-    void chain(std::vector<Node> &nodes, std::vector<char> &flags) const;
+    void inflection_merge(std::size_t i); ///< i carries u* and collides with next(i)
     std::vector<Node> merge_reconstruction() const;
+
+    // The track treatment (particle_solver_envelope.cpp): the Lax-Oleinik envelope and the
+    // particles it hides.
     std::vector<Node> track_reconstruction() const;
+    std::vector<Real> hidden_flags(const std::vector<std::size_t> &order) const;
+
+    // Insertion (particle_solver_insertion.cpp): in spreading gaps, at inflow boundaries, and
+    // the removal of particles that left the domain.
+    void split(std::size_t i); ///< insert a particle in the middle of the gap after i
+    void inflow_left();
+    void inflow_right();
+    void prune_ends();
+
+    // Balance laws (particle_solver_source.cpp): fixed RK4 steps instead of events.
+    Real source_step(Real t_stop);
+    void manage_gaps();
+
+    // Output (particle_solver_output.cpp; particles(), reconstruction() and area() too).
     std::vector<Node> clip(const std::vector<Node> &nodes) const;
 
     SolverSettings m_settings;

@@ -1,0 +1,60 @@
+// The one place where the shock treatments differ.  merge: colliding particles become one
+// (particle_solver_merge.cpp), located as a jump on output (particle_solver_reconstruction.cpp);
+// track: collisions are no events, the chain folds and the Lax-Oleinik envelope picks the
+// solution (particle_solver_envelope.cpp).  Insertion, boundaries and the event queue are shared.
+#include "particula/methods/conservation_law/particle_solver.hpp"
+
+#include <algorithm>
+
+#include "particula/core/error.hpp"
+
+namespace particula::conservation_law {
+
+void ParticleSolver::schedule_collision(std::size_t i, std::size_t j, Real gap0) {
+    switch (m_settings.shocks) {
+    case ShockTreatment::merge: {
+        const Real t = gap0 / (m_c[i] - m_c[j]);
+        m_queue.push({std::max(t, m_t), EventKind::collision, i, j, m_version[i], m_version[j]});
+        return;
+    }
+    case ShockTreatment::track:
+        return; // the particles pass each other
+    }
+}
+
+void ParticleSolver::collide(std::size_t i) {
+    switch (m_settings.shocks) {
+    case ShockTreatment::merge:
+        merge(i);
+        return;
+    case ShockTreatment::track:
+        break; // never scheduled
+    }
+    PARTICULA_ASSERT(false);
+}
+
+std::vector<Node> ParticleSolver::located_solution() const {
+    switch (m_settings.shocks) {
+    case ShockTreatment::merge:
+        return merge_reconstruction();
+    case ShockTreatment::track:
+        break;
+    }
+    return track_reconstruction();
+}
+
+std::vector<Real> ParticleSolver::shock_flags(const std::vector<std::size_t> &order) const {
+    switch (m_settings.shocks) {
+    case ShockTreatment::merge: {
+        std::vector<Real> flags;
+        flags.reserve(order.size());
+        for (const std::size_t i : order) flags.push_back(Real(m_shock[i]));
+        return flags;
+    }
+    case ShockTreatment::track:
+        break;
+    }
+    return hidden_flags(order);
+}
+
+} // namespace particula::conservation_law
