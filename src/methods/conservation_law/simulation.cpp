@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "particula/core/error.hpp"
+#include "particula/core/error_norms.hpp"
 #include "particula/core/quadrature.hpp"
 
 namespace particula::conservation_law {
@@ -78,22 +79,17 @@ FieldError solution_error(const flux::Flux &flux, const std::vector<Node> &nodes
                           const exact::ScalarProblem &p, Real t) {
     const std::vector<Real> shocks = p.exact_shocks(t);
     const Real max_piece = p.length() / 256;
-    Real l1 = 0, l2 = 0, linf = 0;
-    auto integrate = [&](const Node &a, const Node &b, Real l, Real r) {
+    ErrorNorms norms("u");
+    // The Gauss points of [l, r] cut into equal pieces of at most max_piece, where the
+    // interpolant between the nodes a and b is the solution.
+    auto add = [&](const Node &a, const Node &b, Real l, Real r) {
         const int parts = std::max(1, int(std::ceil((r - l) / max_piece)));
         const Real w = (r - l) / parts;
         for (int q = 0; q < parts; ++q) {
-            const Real m = l + (Real(q) + Real(0.5)) * w;
-            for (std::size_t k = 0; k < 4; ++k) {
-                for (Real sgn : {-1.0, 1.0}) {
-                    const Real x = m + sgn * Real(0.5) * w * gauss8_nodes[k];
-                    const Real e =
-                        std::abs(flux.interpolant(x, a.x, a.u, b.x, b.u) - p.exact(x, t));
-                    l1 += Real(0.5) * w * gauss8_weights[k] * e;
-                    l2 += Real(0.5) * w * gauss8_weights[k] * e * e;
-                    linf = std::max(linf, e);
-                }
-            }
+            const Real end = q + 1 == parts ? r : l + Real(q + 1) * w;
+            for_each_gauss8_point(l + Real(q) * w, end, [&](Real x, Real weight) {
+                norms.add(flux.interpolant(x, a.x, a.u, b.x, b.u) - p.exact(x, t), weight);
+            });
         }
     };
     for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
@@ -102,12 +98,12 @@ FieldError solution_error(const flux::Flux &flux, const std::vector<Node> &nodes
         Real l = a.x;
         for (Real s : shocks) {
             if (s <= l || s >= b.x) continue;
-            integrate(a, b, l, s);
+            add(a, b, l, s);
             l = s;
         }
-        integrate(a, b, l, b.x);
+        add(a, b, l, b.x);
     }
-    return FieldError{std::string(1, 'u'), l1, std::sqrt(l2), linf};
+    return norms.result();
 }
 
 ConservationLawSimulation::ConservationLawSimulation(exact::ScalarProblem problem,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include <fmt/format.h>
@@ -132,8 +133,12 @@ Real FvSolver::mass() const {
 }
 
 FieldError FvSolver::error() const {
-    if (!m_problem.has_exact()) return FieldError{"u", 0, 0, 0};
     ErrorNorms e("u");
+    if (!m_problem.has_exact()) {
+        // No exact solution: norms that pass no tolerance rather than zeros.
+        e.add(std::numeric_limits<Real>::quiet_NaN(), m_dx);
+        return e.result();
+    }
     const std::vector<Real> shocks = m_problem.exact_shocks(m_t);
     const Real t = m_t;
     auto g = [&](Real x) { return m_problem.exact(x, t); };

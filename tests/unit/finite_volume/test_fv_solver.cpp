@@ -86,3 +86,22 @@ x0 = 0
     ASSERT_TRUE(std::isfinite(e));
     EXPECT_LT(e, 0.02); // an expansion shock would leave an O(1) error over the fan
 }
+
+TEST(FvSolver, WithoutAnExactSolutionTheErrorIsNaN) {
+    auto cfg = particula::io::Config::from_string(R"toml(
+[equation]
+flux = "burgers"
+[domain]
+xmin = -1
+xmax = 1
+periodic = true
+[initial]
+u = "sin(pi*x)"
+[exact]
+kind = "none"
+)toml");
+    const FvSolver s(particula::exact::read_scalar_problem(cfg), 100, Limiter::minmod, 0.9);
+    ASSERT_FALSE(s.problem().has_exact());
+    const auto e = s.error();
+    EXPECT_TRUE(std::isnan(e.l1) && std::isnan(e.l2) && std::isnan(e.linf));
+}

@@ -32,7 +32,8 @@ public:
     Real mass() const;
     /// mass minus what entered through the boundaries: constant to round-off.
     Real mass_balance() const { return mass() - m_inflow; }
-    /// dx * sum |u_i - exact cell average_i| (and the L2 and max analogues).
+    /// dx * sum |u_i - exact cell average_i| (and the L2 and max analogues); NaN without an
+    /// exact solution.
     FieldError error() const;
 
     const exact::ScalarProblem &problem() const { return m_problem; }
