@@ -1,10 +1,11 @@
 // Expressions: the public face of the engine.  The parser (parser.cpp, over lexer.cpp) builds a
 // syntax tree folded as it is made (syntax_tree.cpp), the compiler (compiler.cpp) emits a postfix
-// program, and one interpreter (interpreter.cpp), templated on the number type, runs the program
+// program, and one interpreter (interpreter.hpp), templated on the number type, runs the program
 // in plain doubles (values) or in third-order Taylor arithmetic (jets).
 #include "particula/expr/expression.hpp"
 
 #include <algorithm>
+#include <array>
 #include <utility>
 
 #include <fmt/format.h>
@@ -85,7 +86,12 @@ Expression Expression::parse(std::string_view text, std::vector<std::string> var
 Real Expression::operator()(std::span<const Real> values) const {
     const Program &p = *m_program;
     if (values.size() != p.variables.size()) check_count(values.size(), p.text, p.variables);
-    return detail::evaluate(p.code, p.max_depth, values);
+    if (p.max_depth <= detail::inline_depth) {
+        std::array<Real, detail::inline_depth> stack;
+        return detail::run<Real>(p.code, values, 0, stack.data());
+    }
+    std::vector<Real> stack(p.max_depth);
+    return detail::run<Real>(p.code, values, 0, stack.data());
 }
 
 Jet Expression::jet(std::span<const Real> values, std::size_t wrt) const {
@@ -95,7 +101,15 @@ Jet Expression::jet(std::span<const Real> values, std::size_t wrt) const {
         throw ExpressionError(fmt::format("expression \"{}\": no variable number {} to "
                                           "differentiate by ({} variables)",
                                           p.text, wrt, p.variables.size()));
-    return detail::evaluate_jet(p.code, p.max_depth, values, wrt).d;
+    detail::Taylor result;
+    if (p.max_depth <= detail::inline_depth) {
+        std::array<detail::Taylor, detail::inline_depth> stack;
+        result = detail::run<detail::Taylor>(p.code, values, wrt, stack.data());
+    } else {
+        std::vector<detail::Taylor> stack(p.max_depth);
+        result = detail::run<detail::Taylor>(p.code, values, wrt, stack.data());
+    }
+    return result.d;
 }
 
 bool Expression::independent_of(std::size_t k) const {

@@ -106,7 +106,7 @@ inline Taylor elementary(const Instr &in, const Taylor &u) {
     }
 }
 
-inline Taylor unary(const Instr &in, const Taylor &u) {
+[[gnu::always_inline]] inline Taylor unary(const Instr &in, const Taylor &u) {
     switch (in.op) {
     case Op::Neg:
         return -u;
@@ -135,7 +135,7 @@ inline Taylor unary(const Instr &in, const Taylor &u) {
     return elementary(in, u);
 }
 
-inline Taylor binary(Op op, const Taylor &a, const Taylor &b) {
+[[gnu::always_inline]] inline Taylor binary(Op op, const Taylor &a, const Taylor &b) {
     switch (op) {
     case Op::Add:
         return a + b;
