@@ -4,10 +4,13 @@
 // Dehnen & Aly, MNRAS 425 (2012) 1068).  Convention of Price, J. Comput. Phys. 231 (2012) 759 and
 // Phantom: h is the smoothing length, q = r/h, W(r, h) = sigma_D f(q) / h^D, support radius
 // `support * h` (M4 and Wendland: 2, M6: 3).  Each kernel is a stateless value type, so the hot
-// loops take it as a template parameter and inline every call.
+// loops take it as a template parameter and inline every call; AllKernels at the end lists them.
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 
 #include "particula/core/error.hpp"
@@ -49,7 +52,54 @@ struct KernelBase {
     }
 };
 
+
+/// f(K<D>{}) for the kernel at `index` in the list K, Rest...
+template <int D, template <int> class K, template <int> class... Rest, class F>
+decltype(auto) visit_kernel(std::size_t index, F &&f) {
+    if constexpr (sizeof...(Rest) == 0) {
+        if (index != 0) throw InputError("unknown kernel kind");
+        return std::forward<F>(f)(K<D>{});
+    } else {
+        if (index == 0) return std::forward<F>(f)(K<D>{});
+        return visit_kernel<D, Rest...>(index - 1, std::forward<F>(f));
+    }
+}
+
 } // namespace detail
+
+/// A list of kernel templates K<D>; the run-time choice of a kernel is its index in the list.
+template <template <int> class... Ks>
+struct KernelList {
+    static constexpr std::size_t size = sizeof...(Ks);
+    /// The kernels' names in list order (a name does not depend on D).
+    static constexpr std::array<std::string_view, size> names{std::string_view(Ks<1>::name)...};
+    /// Into<Ks<1>..., Ks<2>..., Ks<3>...>: every kernel in every dimension (typed tests).
+    template <template <class...> class Into>
+    using instances = Into<Ks<1>..., Ks<2>..., Ks<3>...>;
+
+    /// The position of K in the list; a K not in the list does not compile where a constant
+    /// is needed (kernel_kind).
+    template <template <int> class K>
+    static constexpr std::size_t index_of() {
+        constexpr std::array<bool, size> same{std::is_same_v<K<1>, Ks<1>>...};
+        for (std::size_t i = 0; i < size; ++i)
+            if (same[i]) return i;
+        throw InputError("kernel not in the list");
+    }
+
+    /// f(K<D>{}) for the kernel K at `index`; throws InputError for an index past the end.
+    template <int D, class F>
+    static decltype(auto) visit(std::size_t index, F &&f) {
+        return detail::visit_kernel<D, Ks...>(index, std::forward<F>(f));
+    }
+
+    static constexpr bool names_unique() {
+        for (std::size_t i = 0; i < size; ++i)
+            for (std::size_t j = 0; j < i; ++j)
+                if (names[i] == names[j]) return false;
+        return true;
+    }
+};
 
 /// Cubic B-spline M4: f = 1 - 3/2 q^2 + 3/4 q^3 (q < 1), (2 - q)^3 / 4 (q < 2).
 template <int D>
@@ -194,10 +244,23 @@ struct WendlandC6 : detail::KernelBase<D, WendlandC6<D>> {
     }
 };
 
-enum class KernelKind { cubic, quintic, wendland_c2, wendland_c4, wendland_c6 };
+/// Every kernel, in the order of `kernel_names()`.  Adding a kernel is one type above and one
+/// entry here: its name, the run-time choice, `with_kernel`, the typed tests and the check of
+/// the table in docs/methods/kernels.md all follow from this list.
+using AllKernels = KernelList<CubicSpline, QuinticSpline, WendlandC2, WendlandC4, WendlandC6>;
+static_assert(AllKernels::names_unique(), "two kernels share a name");
 
-/// The kernel named `name` ("cubic", "quintic", "wendland_c2", "wendland_c4", "wendland_c6");
-/// throws InputError listing the allowed names.
+/// A kernel chosen at run time: its position in AllKernels.
+struct KernelKind {
+    std::size_t index = 0;
+    friend constexpr bool operator==(KernelKind, KernelKind) = default;
+};
+
+/// The KernelKind of the kernel template K, e.g. `kernel_kind<CubicSpline>`.
+template <template <int> class K>
+inline constexpr KernelKind kernel_kind{AllKernels::index_of<K>()};
+
+/// The kernel named `name` (one of `kernel_names()`); throws InputError listing the allowed names.
 KernelKind kernel_from_name(std::string_view name);
 std::string_view kernel_name(KernelKind kind);
 /// The allowed names, comma separated, for messages.
@@ -207,19 +270,7 @@ std::string_view kernel_names();
 /// one place where the run-time kernel choice becomes a template argument.
 template <int D, class F>
 decltype(auto) with_kernel(KernelKind kind, F &&f) {
-    switch (kind) {
-    case KernelKind::cubic:
-        return std::forward<F>(f)(CubicSpline<D>{});
-    case KernelKind::quintic:
-        return std::forward<F>(f)(QuinticSpline<D>{});
-    case KernelKind::wendland_c2:
-        return std::forward<F>(f)(WendlandC2<D>{});
-    case KernelKind::wendland_c4:
-        return std::forward<F>(f)(WendlandC4<D>{});
-    case KernelKind::wendland_c6:
-        return std::forward<F>(f)(WendlandC6<D>{});
-    }
-    throw InputError("unknown kernel kind");
+    return AllKernels::visit<D>(kind.index, std::forward<F>(f));
 }
 
 } // namespace particula::kernels

@@ -32,8 +32,8 @@ Settings read_settings(io::Config &cfg, int dim, kernels::KernelKind &kernel) {
     // In 1D a B-spline with knot spacing h sums to one on a lattice of spacing h, so h = dx
     // leaves no lattice bias in the density of a uniform state (with eta = 1.2 the bias of
     // 0.2% does not shrink with resolution and flattens convergence).
-    const bool bspline =
-        kernel == kernels::KernelKind::cubic || kernel == kernels::KernelKind::quintic;
+    const bool bspline = kernel == kernels::kernel_kind<kernels::CubicSpline> ||
+                         kernel == kernels::kernel_kind<kernels::QuinticSpline>;
     const Real default_eta =
         dim == 1 && bspline
             ? Real(1)
@@ -94,7 +94,7 @@ Vec<D> read_vec(io::Config &cfg, const std::string &key, Real def) {
 template <int D>
 std::unique_ptr<Simulation> build(io::Config &cfg) {
     using io::Bounds;
-    kernels::KernelKind kernel = kernels::KernelKind::cubic;
+    kernels::KernelKind kernel = kernels::kernel_kind<kernels::CubicSpline>;
     Settings s = read_settings(cfg, D, kernel);
     const std::string kind =
         cfg.choice("initial.kind", {"riemann", "sedov", "noh", "gresho", "kelvin_helmholtz"});

@@ -53,12 +53,9 @@ struct Traits<T<D>> {
 template <class K>
 class KernelTest : public ::testing::Test {};
 
-using AllKernels =
-    ::testing::Types<CubicSpline<1>, CubicSpline<2>, CubicSpline<3>, QuinticSpline<1>,
-                     QuinticSpline<2>, QuinticSpline<3>, WendlandC2<1>, WendlandC2<2>,
-                     WendlandC2<3>, WendlandC4<1>, WendlandC4<2>, WendlandC4<3>, WendlandC6<1>,
-                     WendlandC6<2>, WendlandC6<3>>;
-TYPED_TEST_SUITE(KernelTest, AllKernels);
+// Every kernel of the list in every dimension.
+using EveryKernel = AllKernels::instances<::testing::Types>;
+TYPED_TEST_SUITE(KernelTest, EveryKernel);
 
 // The pieces are polynomials in q of degree <= 11, so Gauss-Legendre on each unit interval of q
 // is exact up to round-off: the integral must be 1 to 1e-10 for any h.
@@ -166,9 +163,11 @@ TYPED_TEST(KernelTest, SmoothAcrossBreakpoints) {
 }
 
 TEST(KernelNames, RoundTripAndDispatch) {
-    for (auto kind : {KernelKind::cubic, KernelKind::quintic, KernelKind::wendland_c2,
-                      KernelKind::wendland_c4, KernelKind::wendland_c6}) {
+    ASSERT_GE(AllKernels::size, 5u);
+    for (std::size_t i = 0; i < AllKernels::size; ++i) {
+        const KernelKind kind{i};
         EXPECT_EQ(kernel_from_name(kernel_name(kind)), kind);
+        EXPECT_EQ(kernel_name(kind), AllKernels::names[i]);
         const std::string_view n1 =
             with_kernel<1>(kind, [](auto k) { return std::string_view(decltype(k)::name); });
         const std::string_view n3 =
@@ -176,18 +175,34 @@ TEST(KernelNames, RoundTripAndDispatch) {
         EXPECT_EQ(n1, kernel_name(kind));
         EXPECT_EQ(n3, kernel_name(kind));
     }
-    const Real s = with_kernel<2>(KernelKind::quintic, [](auto k) { return k.support; });
+    EXPECT_EQ(kernel_kind<CubicSpline>, kernel_from_name("cubic"));
+    EXPECT_EQ(kernel_kind<WendlandC6>, kernel_from_name("wendland_c6"));
+    const Real s = with_kernel<2>(kernel_kind<QuinticSpline>, [](auto k) { return k.support; });
     EXPECT_EQ(s, 3.0);
+    // with_kernel returns what f returns, void included.
+    int calls = 0;
+    with_kernel<3>(kernel_kind<WendlandC2>, [&](auto) { ++calls; });
+    EXPECT_EQ(calls, 1);
+    EXPECT_THROW(with_kernel<1>(KernelKind{AllKernels::size}, [](auto) {}), InputError);
+    EXPECT_THROW(kernel_name(KernelKind{AllKernels::size}), InputError);
 }
 
 TEST(KernelNames, UnknownNameListsAllowed) {
+    // kernel_names() is the list's names joined by ", ".
+    std::vector<std::string> split;
+    std::string rest(kernel_names());
+    for (std::size_t at; (at = rest.find(", ")) != std::string::npos; rest.erase(0, at + 2))
+        split.push_back(rest.substr(0, at));
+    split.push_back(rest);
+    ASSERT_EQ(split.size(), AllKernels::size) << kernel_names();
+    for (std::size_t i = 0; i < split.size(); ++i) EXPECT_EQ(split[i], AllKernels::names[i]);
     try {
         kernel_from_name("gaussian");
         FAIL() << "expected InputError";
     } catch (const InputError &e) {
         const std::string msg = e.what();
         EXPECT_NE(msg.find("gaussian"), std::string::npos);
-        for (auto n : {"cubic", "quintic", "wendland_c2", "wendland_c4", "wendland_c6"})
+        for (std::string_view n : AllKernels::names)
             EXPECT_NE(msg.find(n), std::string::npos) << msg;
     }
 }

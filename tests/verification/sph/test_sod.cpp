@@ -32,7 +32,7 @@ SodResult run_sod(std::size_t count, const Settings &s, Real t_end = 0.2) {
     const Primitive l{1, 0, 1}, r{0.125, 0, 0.1};
     auto ic = riemann_tube<1>(box, {Boundary::wall}, 0.0, l, r, count, Lattice::cubic,
                               Contrast::spacing, s);
-    auto sim = make_simulation<1>(std::move(ic), s, kernels::KernelKind::cubic,
+    auto sim = make_simulation<1>(std::move(ic), s, kernels::kernel_kind<kernels::CubicSpline>,
                                   sph_test::riemann_solution(l, r, s.gamma, 0.0, -0.5, 0.5));
     const auto t0 = std::chrono::steady_clock::now();
     SodResult res;
