@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <utility>
 
 #include "particula/core/error.hpp"
@@ -16,26 +17,15 @@ int sign_of(Real v) { return (v > 0) - (v < 0); }
 
 } // namespace
 
-Flux::Flux(Kind kind, std::string name) : m_kind(kind), m_name(std::move(name)) {
-    m_quadratic = kind == Kind::burgers || kind == Kind::traffic;
-}
-
-Flux Flux::buckley_leverett(Real a) {
-    if (!(a > 0) || !std::isfinite(a))
-        throw InputError("Buckley-Leverett flux: the parameter a must be finite and > 0");
-    Flux flux(Kind::buckley_leverett, "buckley_leverett");
-    flux.m_param = a;
-    return flux;
-}
+Flux::Flux(UserFlux flux, std::string text) : m_value(std::move(flux)), m_name(std::move(text)) {}
 
 Flux Flux::user(std::function<Jet(Real)> jet, std::string text) {
-    Flux flux(Kind::user, std::move(text));
-    flux.m_user = std::move(jet);
+    Flux flux(UserFlux{std::move(jet)}, std::move(text));
     // Quadratic if f''' vanishes and f'' is the same at sample points spread over [-4, 4].
     bool quadratic = true;
-    const Real c = flux.m_user(0)[2];
+    const Real c = flux.jet(0)[2];
     for (int k = -8; k <= 8 && quadratic; ++k) {
-        const Jet j = flux.m_user(Real(k) * Real(0.5) + Real(0.1));
+        const Jet j = flux.jet(Real(k) * Real(0.5) + Real(0.1));
         quadratic = j[3] == 0 && j[2] == c;
     }
     flux.m_quadratic = quadratic && c != 0;
@@ -43,7 +33,7 @@ Flux Flux::user(std::function<Jet(Real)> jet, std::string text) {
 }
 
 const std::vector<std::string> &Flux::names() {
-    static const std::vector<std::string> list{"burgers", "traffic", "quartic", "buckley_leverett"};
+    static const std::vector<std::string> list(AllFluxes::names.begin(), AllFluxes::names.end());
     return list;
 }
 
@@ -134,21 +124,18 @@ std::vector<Real> Flux::critical_points(Real lo, Real hi) const {
     auto keep = [&](Real u) {
         if (u > lo && u < hi) out.push_back(u);
     };
-    switch (m_kind) {
-    case Kind::burgers:
-    case Kind::quartic:
-        keep(0);
-        return out;
-    case Kind::traffic:
-        keep(Real(0.5));
-        return out;
-    case Kind::buckley_leverett:
-        keep(0);
-        keep(1);
-        return out;
-    case Kind::user:
-        break;
-    }
+    // A built-in flux knows where f' = 0; a user flux is sampled.
+    const bool known = std::visit(
+        [&](const auto &flux) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(flux)>, UserFlux>) {
+                return false;
+            } else {
+                for (Real u : flux.critical) keep(u);
+                return true;
+            }
+        },
+        m_value);
+    if (known) return out;
     constexpr int n = 64;
     Real a = lo, ga = df(lo);
     for (int k = 1; k <= n; ++k) {

@@ -9,12 +9,18 @@
 // average a(u1, u2) of eq. (14), the similarity interpolant of eq. (19)-(20), the
 // Rankine-Hugoniot speed and the Godunov flux.
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
+#include <variant>
 #include <vector>
 
+#include "particula/core/error.hpp"
 #include "particula/core/types.hpp"
 
 namespace particula::flux {
@@ -22,18 +28,36 @@ namespace particula::flux {
 /// f(u), f'(u), f''(u), f'''(u).
 using Jet = std::array<Real, 4>;
 
+// A flux type F holds
+//   static constexpr std::string_view name   its name in case files (`equation.flux`);
+//   static constexpr bool quadratic          f'' constant: every formula of the methods is
+//                                            explicit (a(u1, u2) is the arithmetic mean);
+//   static constexpr std::array<Real, N> critical   the u where f'(u) = 0 (Godunov's min/max);
+//   Jet jet(Real u) const                    (f, f', f'', f''') in closed form;
+// and a flux with a parameter also `parameter` (its name: the case key `equation.<parameter>`),
+// `default_parameter` and a constructor from the parameter's value (InputError if it is bad).
+
 /// f = u^2/2.
 struct Burgers {
+    static constexpr std::string_view name = "burgers";
+    static constexpr bool quadratic = true;
+    static constexpr std::array<Real, 1> critical{0};
     static constexpr Jet jet(Real u) { return {Real(0.5) * u * u, u, 1, 0}; }
 };
 
 /// Lighthill-Whitham-Richards traffic flow, f = u (1 - u): concave.
 struct Traffic {
+    static constexpr std::string_view name = "traffic";
+    static constexpr bool quadratic = true;
+    static constexpr std::array<Real, 1> critical{0.5};
     static constexpr Jet jet(Real u) { return {u * (1 - u), 1 - 2 * u, -2, 0}; }
 };
 
 /// f = u^4/4, the quartic example of Farjoun & Seibold (2009), Sect. 8.
 struct Quartic {
+    static constexpr std::string_view name = "quartic";
+    static constexpr bool quadratic = false;
+    static constexpr std::array<Real, 1> critical{0};
     static constexpr Jet jet(Real u) {
         const Real u2 = u * u;
         return {Real(0.25) * u2 * u2, u2 * u, 3 * u2, 6 * u};
@@ -43,7 +67,19 @@ struct Quartic {
 /// Buckley-Leverett, f = u^2 / (u^2 + a (1 - u)^2): convex below its inflection point and
 /// concave above it on [0, 1].
 struct BuckleyLeverett {
-    Real a = Real(0.5);
+    static constexpr std::string_view name = "buckley_leverett";
+    static constexpr bool quadratic = false;
+    // f' = 2 a u (1 - u) / (u^2 + a (1 - u)^2)^2 for every a.
+    static constexpr std::array<Real, 2> critical{0, 1};
+    static constexpr std::string_view parameter = "a";
+    static constexpr Real default_parameter = 0.5;
+
+    Real a = default_parameter;
+    BuckleyLeverett() = default;
+    explicit BuckleyLeverett(Real a_) : a(a_) {
+        if (!(a > 0) || !std::isfinite(a))
+            throw InputError("Buckley-Leverett flux: the parameter a must be finite and > 0");
+    }
     constexpr Jet jet(Real u) const {
         // q = N / D with N = u^2, D = u^2 + a (1-u)^2; differentiate q D = N three times.
         const Real w = 1 - u;
@@ -58,49 +94,78 @@ struct BuckleyLeverett {
     }
 };
 
+/// A list of flux types; a flux chosen at run time is one of them or a user flux.
+template <class... Fs>
+struct FluxList {
+    static constexpr std::size_t size = sizeof...(Fs);
+    static constexpr std::array<std::string_view, size> names{Fs::name...};
+    template <class F>
+    static constexpr bool contains = (std::is_same_v<F, Fs> || ...);
+    /// Into<Fs..., Extra...>: std::variant for the run-time flux, ::testing::Types for tests.
+    template <template <class...> class Into, class... Extra>
+    using into = Into<Fs..., Extra...>;
+    /// g(std::type_identity<F>{}) for every F, in list order.
+    template <class G>
+    static void for_each(G &&g) {
+        (g(std::type_identity<Fs>{}), ...);
+    }
+};
+
+/// Every built-in flux, in the order of `Flux::names()`.  Adding a flux is one value type above
+/// and one entry here: its name, `Flux::from_spec`, the typed tests and the check of the flux
+/// table in docs/methods/conservation_law.md follow from this list.
+using AllFluxes = FluxList<Burgers, Traffic, Quartic, BuckleyLeverett>;
+
+/// A flux given by its jet (an expression in u).
+struct UserFlux {
+    std::function<Jet(Real)> fn;
+    Jet jet(Real u) const { return fn(u); }
+};
+
+/// A built-in flux's parameter: its name (the case key `equation.<name>`) and default value.
+struct FluxParameter {
+    std::string_view name;
+    Real default_value;
+};
+
 /// Sign of f'' on an interval.
 enum class Curvature { convex, concave, linear, mixed };
 
-/// A flux chosen at run time.  Cheap to copy; one switch per evaluation.
+/// A flux chosen at run time: one of AllFluxes or a user flux.  Cheap to copy; one dispatch on
+/// the alternative per evaluation.
 class Flux {
 public:
-    enum class Kind { burgers, traffic, quartic, buckley_leverett, user };
-
-    Flux() : Flux(Kind::burgers, "burgers") {}
-    static Flux burgers() { return Flux(Kind::burgers, "burgers"); }
-    static Flux traffic() { return Flux(Kind::traffic, "traffic"); }
-    static Flux quartic() { return Flux(Kind::quartic, "quartic"); }
-    static Flux buckley_leverett(Real a = Real(0.5));
+    Flux() : Flux(Burgers{}) {}
+    /// A built-in flux: any type of AllFluxes.
+    template <class F>
+        requires(AllFluxes::contains<F>)
+    Flux(F flux) : m_value(std::move(flux)), m_name(F::name), m_quadratic(F::quadratic) {}
+    static Flux burgers() { return Burgers{}; }
+    static Flux traffic() { return Traffic{}; }
+    static Flux quartic() { return Quartic{}; }
+    static Flux buckley_leverett(Real a = BuckleyLeverett::default_parameter) {
+        return BuckleyLeverett(a);
+    }
     /// A user flux given by its jet; `text` is shown in messages.
     static Flux user(std::function<Jet(Real)> jet, std::string text);
 
-    /// The names accepted by from_spec besides expressions.
+    /// The names accepted by from_spec besides expressions: those of AllFluxes.
     static const std::vector<std::string> &names();
-    /// A built-in name ("burgers", "traffic", "quartic", "buckley_leverett") or an expression in
-    /// `u` ("u^3/3 + u").  `bl_a` is the parameter of Buckley-Leverett.  Throws InputError.
-    static Flux from_spec(std::string_view spec, Real bl_a = Real(0.5));
+    /// The parameter of the built-in flux `name`, if it has one.
+    static std::optional<FluxParameter> parameter(std::string_view name);
+    /// A built-in name (`names()`) or an expression in `u` ("u^3/3 + u").  `parameter` is the
+    /// value of the named flux's parameter where it has one (its default if not given).
+    /// Throws InputError.
+    static Flux from_spec(std::string_view spec, std::optional<Real> parameter = std::nullopt);
 
     Jet jet(Real u) const {
-        switch (m_kind) {
-        case Kind::burgers:
-            return Burgers::jet(u);
-        case Kind::traffic:
-            return Traffic::jet(u);
-        case Kind::quartic:
-            return Quartic::jet(u);
-        case Kind::buckley_leverett:
-            return BuckleyLeverett{m_param}.jet(u);
-        case Kind::user:
-            break;
-        }
-        return m_user(u);
+        return std::visit([u](const auto &flux) { return flux.jet(u); }, m_value);
     }
     Real f(Real u) const { return jet(u)[0]; }
     Real df(Real u) const { return jet(u)[1]; }
     Real d2f(Real u) const { return jet(u)[2]; }
     Real d3f(Real u) const { return jet(u)[3]; }
 
-    Kind kind() const { return m_kind; }
     const std::string &name() const { return m_name; }
     /// f'' constant: a(u1, u2) is the arithmetic mean and every management formula is explicit.
     bool quadratic() const { return m_quadratic; }
@@ -132,15 +197,13 @@ public:
     std::vector<Real> inflections(Real lo, Real hi) const;
 
 private:
-    Flux(Kind kind, std::string name);
+    Flux(UserFlux flux, std::string text);
     /// Points in (lo, hi) where f' changes sign.
     std::vector<Real> critical_points(Real lo, Real hi) const;
 
-    Kind m_kind;
+    AllFluxes::into<std::variant, UserFlux> m_value;
     std::string m_name;
-    Real m_param = 0;
     bool m_quadratic = false;
-    std::function<Jet(Real)> m_user;
 };
 
 } // namespace particula::flux

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "particula/flux/flux.hpp"
 
@@ -31,19 +32,90 @@ Real average_reference(const Flux &flux, Real u1, Real u2) {
 
 } // namespace
 
-TEST(Flux, JetsAreConsistentDerivatives) {
-    for (const Flux &flux :
-         {Flux::burgers(), Flux::traffic(), Flux::quartic(), Flux::buckley_leverett(0.5)}) {
-        for (Real u : {0.1, 0.3, 0.55, 0.8}) {
-            const Jet j = flux.jet(u);
-            for (int k = 0; k < 3; ++k) {
-                auto g = [&](Real v) { return flux.jet(v)[std::size_t(k)]; };
-                EXPECT_NEAR(derivative(g, u), j[std::size_t(k + 1)],
-                            1e-8 * (1 + std::abs(j[std::size_t(k + 1)])))
-                    << flux.name() << " u=" << u << " k=" << k;
-            }
+template <class F>
+class FluxType : public ::testing::Test {};
+// Every flux of the list.
+using EveryFlux = AllFluxes::into<::testing::Types>;
+TYPED_TEST_SUITE(FluxType, EveryFlux);
+
+// Sample states inside and outside [0, 1] (the Buckley-Leverett denominator has no zero).
+constexpr Real kStates[] = {-0.7, 0.1, 0.3, 0.55, 0.8, 1.6};
+
+TYPED_TEST(FluxType, JetIsConsistentDerivatives) {
+    const TypeParam flux{};
+    for (Real u : kStates) {
+        const Jet j = flux.jet(u);
+        for (std::size_t k = 0; k < 3; ++k) {
+            auto g = [&](Real v) { return flux.jet(v)[k]; };
+            EXPECT_NEAR(derivative(g, u), j[k + 1], 1e-8 * (1 + std::abs(j[k + 1])))
+                << TypeParam::name << " u=" << u << " k=" << k;
         }
     }
+}
+
+// f' vanishes at the listed points, and every sign change of f' on a fine grid over [-3, 3]
+// (offset so that no grid point is a simple number) brackets one of them: Godunov's min/max
+// relies on the list being complete.
+TYPED_TEST(FluxType, CriticalPointsAreAllZerosOfTheSpeed) {
+    const TypeParam flux{};
+    for (Real u : TypeParam::critical) EXPECT_NEAR(flux.jet(u)[1], 0.0, 1e-15) << u;
+    const int n = 6000;
+    for (int k = 0; k < n; ++k) {
+        const Real a = -3 + 6.0 * (k + 0.377) / n, b = -3 + 6.0 * (k + 1.377) / n;
+        if (flux.jet(a)[1] * flux.jet(b)[1] >= 0) continue;
+        bool listed = false;
+        for (Real u : TypeParam::critical) listed = listed || (u >= a && u <= b);
+        EXPECT_TRUE(listed) << TypeParam::name << ": f' changes sign in [" << a << ", " << b << "]";
+    }
+}
+
+TYPED_TEST(FluxType, QuadraticMeansConstantCurvature) {
+    const TypeParam flux{};
+    bool constant = true;
+    for (Real u : kStates)
+        constant = constant && flux.jet(u)[2] == flux.jet(0)[2] && flux.jet(u)[3] == 0;
+    EXPECT_EQ(constant, TypeParam::quadratic) << TypeParam::name;
+}
+
+// The run-time flux chosen by name is the value type: same name, same flags, same jets.
+TYPED_TEST(FluxType, SelectedByName) {
+    const Flux flux = Flux::from_spec(TypeParam::name);
+    EXPECT_EQ(flux.name(), TypeParam::name);
+    EXPECT_EQ(flux.quadratic(), TypeParam::quadratic);
+    for (Real u : kStates) EXPECT_EQ(flux.jet(u), TypeParam{}.jet(u)) << u;
+    EXPECT_EQ(Flux::parameter(TypeParam::name).has_value(),
+              requires { TypeParam::parameter; });
+    EXPECT_EQ(Flux(TypeParam{}).name(), TypeParam::name);
+}
+
+TEST(FluxNames, FromTheListAndUnknownNamesRejected) {
+    ASSERT_EQ(Flux::names().size(), AllFluxes::size);
+    for (std::size_t i = 0; i < AllFluxes::size; ++i)
+        EXPECT_EQ(Flux::names()[i], AllFluxes::names[i]);
+    try {
+        Flux::from_spec("u +* 2");
+        FAIL() << "expected InputError";
+    } catch (const particula::InputError &e) {
+        const std::string msg = e.what();
+        for (std::string_view n : AllFluxes::names) EXPECT_NE(msg.find(n), std::string::npos) << msg;
+    }
+    // An expression is a user flux, with its text as name; quadratic found by sampling.
+    const Flux user = Flux::from_spec("u^2/2 + u");
+    EXPECT_EQ(user.name(), "u^2/2 + u");
+    EXPECT_TRUE(user.quadratic());
+    EXPECT_FALSE(Flux::from_spec("u^3").quadratic());
+    EXPECT_FALSE(Flux::parameter("u^3"));
+}
+
+TEST(FluxNames, ParameterOfBuckleyLeverett) {
+    const auto p = Flux::parameter("buckley_leverett");
+    ASSERT_TRUE(p);
+    EXPECT_EQ(p->name, "a");
+    EXPECT_EQ(p->default_value, 0.5);
+    EXPECT_EQ(Flux::from_spec("buckley_leverett", 2.0).jet(0.5), BuckleyLeverett(2.0).jet(0.5));
+    EXPECT_EQ(Flux::from_spec("buckley_leverett").jet(0.3), BuckleyLeverett(0.5).jet(0.3));
+    EXPECT_THROW(Flux::from_spec("buckley_leverett", -1.0), particula::InputError);
+    EXPECT_THROW(Flux::buckley_leverett(NAN), particula::InputError);
 }
 
 TEST(Flux, QuadraticAverageIsTheMean) {

@@ -4,51 +4,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <optional>
 #include <regex>
 #include <string>
 #include <vector>
 
+#include "../../docs_table.hpp"
 #include "particula/kernels/kernels.hpp"
 
 using namespace particula;
 using namespace particula::kernels;
 
 namespace {
-
-std::string trim(const std::string &s) {
-    const auto a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');
-    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-}
-
-// The cells of a Markdown table row "| a | b |".
-std::vector<std::string> cells(const std::string &row) {
-    std::vector<std::string> out;
-    std::size_t at = 1;
-    for (std::size_t next; (next = row.find('|', at)) != std::string::npos; at = next + 1)
-        out.push_back(trim(row.substr(at, next - at)));
-    return out;
-}
-
-// The rows of the table whose header starts with "| name | `support` |".
-std::vector<std::vector<std::string>> kernel_table() {
-    std::ifstream in(std::string(PARTICULA_SOURCE_DIR) + "/docs/methods/kernels.md");
-    std::vector<std::vector<std::string>> rows;
-    std::string line;
-    bool inside = false;
-    while (std::getline(in, line)) {
-        if (line.rfind("| name | `support` |", 0) == 0) {
-            inside = true;
-            std::getline(in, line); // the |---| line
-            continue;
-        }
-        if (inside && line.rfind("|", 0) != 0) break;
-        if (inside) rows.push_back(cells(line));
-    }
-    return rows;
-}
 
 // A normalisation as the table writes it: "2/3", "1/pi", "10/(7 pi)".
 std::optional<Real> fraction(const std::string &text) {
@@ -70,7 +38,7 @@ Real sigma_of(KernelKind kind) {
 } // namespace
 
 TEST(KernelDocs, TableRowPerKernelOfTheList) {
-    const auto rows = kernel_table();
+    const auto rows = docs_test::table("docs/methods/kernels.md", "| name | `support` |");
     ASSERT_EQ(rows.size(), AllKernels::size) << "docs/methods/kernels.md: one row per kernel";
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const auto &row = rows[i];
