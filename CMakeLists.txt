@@ -27,6 +27,7 @@ if(PARTICULA_NATIVE)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(particula_install)
 include(particula_module)
 
 find_package(PkgConfig REQUIRED)
@@ -38,17 +39,24 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
 
-# Version and git revision, recorded in run.json and the snapshots.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
-                OUTPUT_VARIABLE PARTICULA_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT PARTICULA_GIT_REVISION)
-  set(PARTICULA_GIT_REVISION "unknown")
-endif()
-
 add_subdirectory(src)
 add_subdirectory(apps/particula)
+
+# The git revision, recorded in run.json and the snapshots, is read at every build, not at
+# configure time: cmake/git_revision.cmake rewrites the one source that holds it only when the
+# revision changed, so a new commit recompiles one file and relinks.
+set(PARTICULA_GIT_REVISION_SOURCE "${PROJECT_BINARY_DIR}/generated/git_revision.cpp")
+add_custom_target(particula_git_revision
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+          "-DOUTPUT=${PARTICULA_GIT_REVISION_SOURCE}" -P "${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake"
+  BYPRODUCTS "${PARTICULA_GIT_REVISION_SOURCE}"
+  COMMENT "Reading the git revision" VERBATIM)
+target_sources(particula_run PRIVATE "${PARTICULA_GIT_REVISION_SOURCE}")
+add_dependencies(particula_run particula_git_revision)
+
+# cmake --install: the program, its cases and plot scripts, the public headers, the module
+# libraries and the CMake package (find_package(particula) gives particula::<module>).
+particula_install_package()
 
 if(PARTICULA_BUILD_TESTS)
   enable_testing()

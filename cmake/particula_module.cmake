@@ -12,7 +12,7 @@ endfunction()
 # particula_add_module(NAME <module> [DIR <dir below src/>] DEPENDS <targets...>)
 # One static library per module, built from every .cpp file in src/<dir>; its public
 # headers are include/particula/<dir>/.  The target is particula_<module>, aliased
-# particula::<module>.
+# particula::<module>, and installed and exported under that name (particula_install.cmake).
 function(particula_add_module)
   cmake_parse_arguments(ARG "" "NAME;DIR" "DEPENDS" ${ARGN})
   if(NOT ARG_DIR)
@@ -23,19 +23,20 @@ function(particula_add_module)
   if(NOT sources)
     # A header-only module.
     add_library(${target} INTERFACE)
-    add_library(particula::${ARG_NAME} ALIAS ${target})
-    target_include_directories(${target} INTERFACE
-      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-    target_link_libraries(${target} INTERFACE ${ARG_DEPENDS})
-    return()
+    set(scope INTERFACE)
+  else()
+    add_library(${target} STATIC ${sources})
+    set(scope PUBLIC)
+    set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    particula_target_options(${target})
   endif()
-  add_library(${target} STATIC ${sources})
   add_library(particula::${ARG_NAME} ALIAS ${target})
-  target_include_directories(${target} PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-  target_link_libraries(${target} PUBLIC ${ARG_DEPENDS})
-  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  particula_target_options(${target})
+  target_link_libraries(${target} ${scope} ${ARG_DEPENDS})
+  target_include_directories(${target} ${scope}
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${ARG_NAME})
+  particula_install_module(${target})
 endfunction()
 
 # particula_add_tests(LABEL <label> DEPENDS <targets...>)

@@ -10,3 +10,4 @@ foreach(label unit verification slow)
 endforeach()
 
 add_subdirectory(cli)
+add_subdirectory(install)

@@ -4,6 +4,5 @@ particula_add_module(NAME run DEPENDS particula::core particula::io OpenMP::Open
                      particula::shallow_water)
 target_compile_definitions(particula_run PRIVATE
   PARTICULA_VERSION="${PROJECT_VERSION}"
-  PARTICULA_GIT_REVISION="${PARTICULA_GIT_REVISION}"
   PARTICULA_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
   PARTICULA_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python")

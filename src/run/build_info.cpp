@@ -7,7 +7,7 @@
 namespace particula::run {
 
 std::string version() { return PARTICULA_VERSION; }
-std::string git_revision() { return PARTICULA_GIT_REVISION; }
+// git_revision() is in a source written at build time (cmake/git_revision.cmake).
 
 std::string compiler() {
 #if defined(__clang__)
@@ -20,25 +20,27 @@ std::string compiler() {
 }
 
 namespace {
-std::filesystem::path from_env_or(const char *var, const char *built_in, const char *installed) {
+/// $var, else `installed` beside the running program (<prefix>/bin/particula ->
+/// <prefix>/share/...), else the source tree's `built_in`: an installed program uses its own
+/// installed files even when the source tree it was built from is still there.
+std::filesystem::path data_dir(const char *var, const char *built_in, const char *installed) {
     if (const char *env = std::getenv(var); env && *env) return env;
-    if (std::filesystem::is_directory(built_in)) return built_in;
     std::error_code ec;
     const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
     if (!ec) {
         const auto candidate = exe.parent_path().parent_path() / installed;
-        if (std::filesystem::is_directory(candidate)) return candidate;
+        if (std::filesystem::is_directory(candidate, ec)) return candidate;
     }
     return built_in;
 }
 } // namespace
 
 std::filesystem::path cases_dir() {
-    return from_env_or("PARTICULA_CASES_DIR", PARTICULA_CASES_DIR, "share/particula/cases");
+    return data_dir("PARTICULA_CASES_DIR", PARTICULA_CASES_DIR, "share/particula/cases");
 }
 
 std::filesystem::path python_dir() {
-    return from_env_or("PARTICULA_PYTHON_DIR", PARTICULA_PYTHON_DIR, "share/particula/python");
+    return data_dir("PARTICULA_PYTHON_DIR", PARTICULA_PYTHON_DIR, "share/particula/python");
 }
 
 std::string python_interpreter() {

@@ -8,10 +8,11 @@ namespace particula::run {
 std::string version();
 std::string git_revision();
 std::string compiler();
-/// Built-in cases: $PARTICULA_CASES_DIR, else the source tree's cases/, else
-/// ../share/particula/cases.
+/// Built-in cases: $PARTICULA_CASES_DIR, else share/particula/cases of the prefix the running
+/// program is installed in (<prefix>/bin), else the source tree's cases/.
 std::filesystem::path cases_dir();
-/// Plot scripts: $PARTICULA_PYTHON_DIR, else the source tree's python/.
+/// Plot scripts: $PARTICULA_PYTHON_DIR, else the installed share/particula/python, else the
+/// source tree's python/.
 std::filesystem::path python_dir();
 /// The Python that has Debian's matplotlib: $PARTICULA_PYTHON, else /usr/bin/python3, else python3.
 std::string python_interpreter();
