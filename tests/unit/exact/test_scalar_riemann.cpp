@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "particula/core/error.hpp"
 #include "particula/exact/scalar_riemann.hpp"
@@ -26,7 +27,9 @@ TEST(ScalarRiemann, BurgersTransonicRarefaction) {
     EXPECT_FALSE(r.waves()[0].shock);
     EXPECT_DOUBLE_EQ(r.value(-1.5, 1.0), -1.0);
     EXPECT_DOUBLE_EQ(r.value(0.5, 1.0), 0.5);
-    EXPECT_DOUBLE_EQ(r.value(0.0, 1.0), 0.0);
+    // The sonic point u = 0 is computed from the data (scale 2): to round-off of that scale
+    // (with fused multiply-adds the last bit may differ from the unfused result).
+    EXPECT_NEAR(r.value(0.0, 1.0), 0.0, 4 * std::numeric_limits<double>::epsilon() * 2);
     EXPECT_DOUBLE_EQ(r.value(2.5, 1.0), 2.0);
 }
 
