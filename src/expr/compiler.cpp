@@ -10,7 +10,9 @@ namespace particula::expr::detail {
 
 namespace {
 
-bool is_arithmetic(Op op) { return op == Op::Add || op == Op::Sub || op == Op::Mul || op == Op::Div; }
+bool is_arithmetic(Op op) {
+    return op == Op::Add || op == Op::Sub || op == Op::Mul || op == Op::Div;
+}
 
 class Emitter {
 public:

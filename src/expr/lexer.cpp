@@ -55,7 +55,8 @@ Real Lexer::number() {
         }
     }
     if (m_pos < m_text.size() && is_name_start(m_text[m_pos]))
-        fail_at(m_pos, fmt::format("unexpected {} after a number (write '*' to multiply)", found()));
+        fail_at(m_pos,
+                fmt::format("unexpected {} after a number (write '*' to multiply)", found()));
     Real v = 0.0;
     const char *first = m_text.data() + start;
     const char *last = m_text.data() + m_pos;

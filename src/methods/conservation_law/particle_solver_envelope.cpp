@@ -18,8 +18,8 @@ public:
         : m_f(f), m_nodes(nodes), m_G(nodes.size(), 0), m_sigma(sigma) {
         // G along the chain: the cumulative signed area (Lax-Oleinik functional at the nodes).
         for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
-            m_G[k + 1] = m_G[k] + (nodes[k + 1].x - nodes[k].x) *
-                                      f.average(nodes[k].u, nodes[k + 1].u);
+            m_G[k + 1] =
+                m_G[k] + (nodes[k + 1].x - nodes[k].x) * f.average(nodes[k].u, nodes[k + 1].u);
     }
 
     /// Sweep segment s (from node s to node s + 1) into the envelope.
@@ -132,8 +132,7 @@ std::vector<Real> ParticleSolver::hidden_flags(const std::vector<std::size_t> &o
         const auto it = std::lower_bound(rec.begin(), rec.end(), x,
                                          [](const Node &n, Real v) { return n.x < v; });
         bool on = false;
-        for (auto jt = it; jt != rec.end() && jt->x == x && !on; ++jt)
-            on = jt->u == m_u[order[r]];
+        for (auto jt = it; jt != rec.end() && jt->x == x && !on; ++jt) on = jt->u == m_u[order[r]];
         if (!on && it != rec.begin() && it != rec.end()) {
             const auto a = *(it - 1), b = *it;
             const Real v = m_settings.flux.interpolant(x, a.x, a.u, b.x, b.u);
