@@ -18,10 +18,12 @@ std::string snapshot_csv(const Snapshot &s) {
     const auto d = static_cast<std::size_t>(s.dimension);
     std::string out;
     std::vector<std::string> names;
-    for (std::size_t a = 0; a < d; ++a) names.emplace_back(axes[a]);
+    for (std::size_t a = 0; a < d; ++a)
+        names.push_back(fmt::format("{}{}", fields::coordinates.csv_name, axes[a]));
     if (!s.velocities.empty())
-        for (std::size_t a = 0; a < d; ++a) names.push_back(std::string("v") + axes[a]);
-    for (const auto &f : s.fields) names.push_back(f.csv_name);
+        for (std::size_t a = 0; a < d; ++a)
+            names.push_back(fmt::format("{}{}", fields::velocities.csv_name, axes[a]));
+    for (const auto &f : s.fields) names.emplace_back(f.csv_name);
     out += fmt::format("{}\n", fmt::join(names, ","));
     fmt::memory_buffer row;
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -86,6 +88,21 @@ Table read_table_csv(const std::filesystem::path &file) {
         t.add_row(row);
     }
     return t;
+}
+
+std::unique_ptr<SnapshotWriter> make_csv_writer(const std::filesystem::path &dir,
+                                                const SnapshotInfo &) {
+    return simple_writer([dir](std::size_t index, const Snapshot &s) {
+        write_snapshot_csv(dir / (snapshot_stem(index) + ".csv"), s);
+    });
+}
+
+std::unique_ptr<SnapshotWriter> make_curves_writer(const std::filesystem::path &dir,
+                                                   const SnapshotInfo &) {
+    return simple_writer([dir](std::size_t index, const Snapshot &s) {
+        for (const auto &curve : s.curves)
+            write_table_csv(dir / fmt::format("{}_{:04}.csv", curve.name, index), curve.table);
+    });
 }
 
 } // namespace particula::io

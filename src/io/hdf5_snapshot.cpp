@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 
 #include <fmt/format.h>
 #include <hdf5.h>
@@ -103,25 +102,12 @@ void attr_string(hid_t obj, const char *name, const std::string &value, const st
     check(H5Awrite(attr, type, padded.data()), file + ": cannot write attribute " + name);
 }
 
-/// SWIFT unit exponents (mass, length, time) of the fields we know.
-std::array<float, 3> unit_exponents(const std::string &name) {
-    static const std::map<std::string, std::array<float, 3>> table = {
-        {"Coordinates", {0, 1, 0}},
-        {"Velocities", {0, 1, -1}},
-        {"Masses", {1, 0, 0}},
-        {"Densities", {1, -3, 0}},
-        {"InternalEnergies", {0, 2, -2}},
-        {"Pressures", {1, -1, -2}},
-        {"SmoothingLengths", {0, 1, 0}},
-        {"Heights", {0, 1, 0}},
-    };
-    auto it = table.find(name);
-    return it == table.end() ? std::array<float, 3>{0, 0, 0} : it->second;
-}
-
+/// The dataset `field` of `rows` x `cols` values, with its description, its CSV name (scalars
+/// only) and its dimensions in SWIFT's unit-exponent attributes.
 template <class T>
-void dataset(hid_t grp, const std::string &name, const T *data, hsize_t rows, hsize_t cols,
-             const std::string &description, const std::string &csv_name, const std::string &file) {
+void dataset(hid_t grp, const FieldDescriptor &field, const T *data, hsize_t rows, hsize_t cols,
+             const std::string &file) {
+    const std::string name(field.hdf5_name);
     const int rank = cols > 1 ? 2 : 1;
     const hsize_t dims[2] = {rows, cols};
     Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose, file + ": dataspace");
@@ -137,12 +123,12 @@ void dataset(hid_t grp, const std::string &name, const T *data, hsize_t rows, hs
     if (rows > 0)
         check(H5Dwrite(ds, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
               fmt::format("{}: cannot write dataset {}", file, name));
-    attr_string(ds, "Description", description, file);
-    if (!csv_name.empty()) attr_string(ds, "CsvName", csv_name, file);
-    const auto e = unit_exponents(name);
-    attr1(ds, "U_M exponent", e[0], file);
-    attr1(ds, "U_L exponent", e[1], file);
-    attr1(ds, "U_t exponent", e[2], file);
+    attr_string(ds, "Description", std::string(field.description), file);
+    if (cols == 1 && !field.csv_name.empty())
+        attr_string(ds, "CsvName", std::string(field.csv_name), file);
+    attr1(ds, "U_M exponent", field.units.mass, file);
+    attr1(ds, "U_L exponent", field.units.length, file);
+    attr1(ds, "U_t exponent", field.units.time, file);
     attr1(ds, "U_I exponent", 0.0f, file);
     attr1(ds, "U_T exponent", 0.0f, file);
     attr1(ds, "a-scale exponent", 0.0f, file);
@@ -156,45 +142,36 @@ void units(hid_t grp, const std::string &file) {
         attr1(grp, name, 1.0, file);
 }
 
-void write_file(const std::filesystem::path &path, const std::string &file, const Snapshot &s,
-                const SnapshotInfo &info) {
-    const auto n = static_cast<hsize_t>(s.size());
-    if (s.ids.size() != s.size() || (!s.velocities.empty() && s.velocities.size() != s.size()))
-        throw IoError(file + ": snapshot columns have different lengths");
-    for (const auto &f : s.fields)
-        if (f.values.size() != s.size())
-            throw IoError(fmt::format("{}: field {} has {} values for {} particles", file,
-                                      f.hdf5_name, f.values.size(), s.size()));
+void write_header(hid_t h5, const Snapshot &s, const SnapshotInfo &info, const std::string &file) {
+    Handle header = group(h5, "Header", file);
+    attr_string(header, "Code", "SWIFT", file); // the layout yt's SWIFT frontend reads
+    attr_string(header, "RunName", info.run_name, file);
+    // Unused axes get a unit extent: readers (yt's particle index) need a non-empty box.
+    std::array<double, 3> box = s.box_size;
+    for (std::size_t a = 0; a < 3; ++a)
+        if (int(a) >= s.dimension && !(box[a] > 0)) box[a] = 1.0;
+    attr_array(header, "BoxSize", box.data(), 3, file);
+    attr1(header, "Dimension", s.dimension, file);
+    attr1(header, "Time", s.time, file);
+    attr1(header, "Redshift", 0.0, file);
+    attr1(header, "Scale-factor", 1.0, file);
+    std::array<std::int64_t, 7> counts{};
+    counts[0] = static_cast<std::int64_t>(s.size());
+    const std::array<std::int64_t, 7> zeros{};
+    const std::array<double, 7> masses{};
+    attr_array(header, "NumPart_ThisFile", counts.data(), 7, file);
+    attr_array(header, "NumPart_Total", counts.data(), 7, file);
+    attr_array(header, "NumPart_Total_HighWord", zeros.data(), 7, file);
+    attr_array(header, "MassTable", masses.data(), 7, file);
+    attr1(header, "NumFilesPerSnapshot", 1, file);
+    attr1(header, "ThisFile", 0, file);
+    attr1(header, "Flag_Entropy_ICs", 0, file);
+    attr1(header, "Step", static_cast<std::int64_t>(s.step), file);
+    attr_array(header, "BoxOrigin", s.box_lo.data(), 3, file);
+}
 
-    Handle h5(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-              file + ": cannot create the file");
-    {
-        Handle header = group(h5, "Header", file);
-        attr_string(header, "Code", "SWIFT", file); // the layout yt's SWIFT frontend reads
-        attr_string(header, "RunName", info.run_name, file);
-        // Unused axes get a unit extent: readers (yt's particle index) need a non-empty box.
-        std::array<double, 3> box = s.box_size;
-        for (std::size_t a = 0; a < 3; ++a)
-            if (int(a) >= s.dimension && !(box[a] > 0)) box[a] = 1.0;
-        attr_array(header, "BoxSize", box.data(), 3, file);
-        attr1(header, "Dimension", s.dimension, file);
-        attr1(header, "Time", s.time, file);
-        attr1(header, "Redshift", 0.0, file);
-        attr1(header, "Scale-factor", 1.0, file);
-        std::array<std::int64_t, 7> counts{};
-        counts[0] = static_cast<std::int64_t>(n);
-        const std::array<std::int64_t, 7> zeros{};
-        const std::array<double, 7> masses{};
-        attr_array(header, "NumPart_ThisFile", counts.data(), 7, file);
-        attr_array(header, "NumPart_Total", counts.data(), 7, file);
-        attr_array(header, "NumPart_Total_HighWord", zeros.data(), 7, file);
-        attr_array(header, "MassTable", masses.data(), 7, file);
-        attr1(header, "NumFilesPerSnapshot", 1, file);
-        attr1(header, "ThisFile", 0, file);
-        attr1(header, "Flag_Entropy_ICs", 0, file);
-        attr1(header, "Step", info.step, file);
-        attr_array(header, "BoxOrigin", s.box_lo.data(), 3, file);
-    }
+/// The groups SWIFT's readers expect beside Header and PartType0, and the program's identity.
+void write_metadata(hid_t h5, const Snapshot &s, const SnapshotInfo &info, const std::string &file) {
     {
         Handle code = group(h5, "Code", file);
         attr_string(code, "Program", "particula", file);
@@ -234,47 +211,46 @@ void write_file(const std::filesystem::path &path, const std::string &file, cons
         Handle cosmo = group(h5, "Cosmology", file);
         attr1(cosmo, "Cosmological run", 0, file);
     }
-    {
-        Handle part = group(h5, "PartType0", file);
-        // SWIFT's box is [0, BoxSize): positions are stored relative to Header/BoxOrigin, which
-        // yt and swiftsimio then place correctly; read_snapshot_hdf5 adds the origin back.
-        std::vector<std::array<Real, 3>> shifted(s.coordinates);
-        for (auto &c : shifted)
-            for (std::size_t a = 0; a < 3; ++a) c[a] -= s.box_lo[a];
-        dataset(part, "Coordinates", shifted.empty() ? nullptr : shifted[0].data(), n, 3,
-                "Positions of the particles relative to Header/BoxOrigin", "", file);
-        if (!s.velocities.empty())
-            dataset(part, "Velocities", s.velocities[0].data(), n, 3, "Velocities of the particles",
-                    "", file);
-        dataset(part, "ParticleIDs", s.ids.data(), n, 1, "Unique IDs of the particles", "", file);
-        for (const auto &f : s.fields)
-            dataset(part, f.hdf5_name, f.values.data(), n, 1, f.description, f.csv_name, file);
-        // Singular aliases for yt 4.1's SPH field table.
-        const std::pair<const char *, const char *> links[] = {
-            {"SmoothingLengths", "SmoothingLength"},
-            {"InternalEnergies", "InternalEnergy"},
-            {"Densities", "Density"}};
-        for (const auto &[target, alias] : links)
-            if (std::any_of(s.fields.begin(), s.fields.end(),
-                            [&](const FieldColumn &f) { return f.hdf5_name == target; }))
-                check(H5Lcreate_soft(target, part, alias, H5P_DEFAULT, H5P_DEFAULT),
-                      file + ": cannot create link " + alias);
-    }
-    check(H5Fflush(h5, H5F_SCOPE_GLOBAL), file + ": flush failed");
 }
 
-std::string read_string_attr(hid_t obj, const char *name) {
-    if (H5Aexists(obj, name) <= 0) return {};
-    Handle attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, "attribute");
-    Handle type(H5Aget_type(attr), H5Tclose, "attribute type");
-    if (H5Tis_variable_str(type) > 0) return {};
-    const std::size_t size = H5Tget_size(type);
-    std::string value(size + 1, '\0');
-    Handle mem(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
-    H5Tset_size(mem, size + 1);
-    check(H5Aread(attr, mem, value.data()), "attribute read");
-    value.erase(std::find(value.begin(), value.end(), '\0'), value.end());
-    return value;
+void write_particles(hid_t h5, const Snapshot &s, const std::string &file) {
+    const auto n = static_cast<hsize_t>(s.size());
+    Handle part = group(h5, "PartType0", file);
+    // SWIFT's box is [0, BoxSize): positions are stored relative to Header/BoxOrigin, which
+    // yt and swiftsimio then place correctly; read_snapshot_hdf5 adds the origin back.
+    std::vector<std::array<Real, 3>> shifted(s.coordinates);
+    for (auto &c : shifted)
+        for (std::size_t a = 0; a < 3; ++a) c[a] -= s.box_lo[a];
+    dataset(part, fields::coordinates, shifted.empty() ? nullptr : shifted[0].data(), n, 3,
+            file);
+    if (!s.velocities.empty())
+        dataset(part, fields::velocities, s.velocities[0].data(), n, 3, file);
+    dataset(part, fields::particle_ids, s.ids.data(), n, 1, file);
+    for (const auto &f : s.fields) dataset(part, f, f.values.data(), n, 1, file);
+    // Singular aliases for yt 4.1's SPH field table.
+    for (const auto &f : s.fields)
+        if (!f.yt_alias.empty()) {
+            const std::string target(f.hdf5_name), link(f.yt_alias);
+            check(H5Lcreate_soft(target.c_str(), part, link.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+                  file + ": cannot create link " + link);
+        }
+}
+
+void write_file(const std::filesystem::path &path, const std::string &file, const Snapshot &s,
+                const SnapshotInfo &info) {
+    if (s.ids.size() != s.size() || (!s.velocities.empty() && s.velocities.size() != s.size()))
+        throw IoError(file + ": snapshot columns have different lengths");
+    for (const auto &f : s.fields)
+        if (f.values.size() != s.size())
+            throw IoError(fmt::format("{}: field {} has {} values for {} particles", file,
+                                      f.hdf5_name, f.values.size(), s.size()));
+
+    Handle h5(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+              file + ": cannot create the file");
+    write_header(h5, s, info, file);
+    write_metadata(h5, s, info, file);
+    write_particles(h5, s, file);
+    check(H5Fflush(h5, H5F_SCOPE_GLOBAL), file + ": flush failed");
 }
 
 template <class T>
@@ -288,6 +264,89 @@ std::vector<T> read_attr_array(hid_t obj, const char *name, const std::string &f
     check(H5Aread(attr, native_type<T>(), out.data()),
           fmt::format("{}: cannot read {}", file, name));
     return out;
+}
+
+Snapshot read_header(hid_t h5, const std::string &file) {
+    Snapshot s;
+    Handle header(H5Gopen2(h5, "Header", H5P_DEFAULT), H5Gclose, file + ": /Header");
+    s.time = read_attr_array<double>(header, "Time", file).at(0);
+    s.dimension = read_attr_array<int>(header, "Dimension", file).at(0);
+    const auto box = read_attr_array<double>(header, "BoxSize", file);
+    if (box.size() != 3) throw IoError(file + ": BoxSize must have 3 components");
+    std::copy(box.begin(), box.end(), s.box_size.begin());
+    if (H5Aexists(header, "BoxOrigin") > 0) {
+        const auto lo = read_attr_array<double>(header, "BoxOrigin", file);
+        if (lo.size() != 3) throw IoError(file + ": BoxOrigin must have 3 components");
+        std::copy(lo.begin(), lo.end(), s.box_lo.begin());
+    }
+    if (H5Aexists(header, "Step") > 0)
+        s.step = static_cast<std::size_t>(read_attr_array<std::int64_t>(header, "Step", file).at(0));
+    return s;
+}
+
+/// Read dataset `name` of group `part`, which must hold `expect` values, as `type` into `out`.
+void read_dataset(hid_t part, const std::string &name, hid_t type, void *out, hsize_t expect,
+                  const std::string &file) {
+    Handle ds(H5Dopen2(part, name.c_str(), H5P_DEFAULT), H5Dclose, file + ": " + name);
+    Handle space(H5Dget_space(ds), H5Sclose, file + ": dataspace");
+    if (static_cast<hsize_t>(H5Sget_simple_extent_npoints(space)) != expect)
+        throw IoError(fmt::format("{}: dataset {} has the wrong size", file, name));
+    if (expect > 0)
+        check(H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out),
+              fmt::format("{}: cannot read {} (checksum or format error)", file, name));
+}
+
+/// The names of the datasets of `group`, in name order, without its soft links (aliases).
+std::vector<std::string> dataset_names(hid_t group, const std::string &file) {
+    H5G_info_t info;
+    check(H5Gget_info(group, &info), file + ": /PartType0");
+    std::vector<std::string> names;
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+        H5L_info_t link;
+        check(H5Lget_info_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, &link, H5P_DEFAULT),
+              file + ": /PartType0 link");
+        if (link.type != H5L_TYPE_HARD) continue;
+        const ssize_t length = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i,
+                                                  nullptr, 0, H5P_DEFAULT);
+        if (length < 0) throw IoError(file + ": /PartType0 link name");
+        std::vector<char> name(static_cast<std::size_t>(length) + 1, '\0');
+        H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(),
+                           H5P_DEFAULT);
+        names.emplace_back(name.data());
+    }
+    return names;
+}
+
+/// Coordinates (back in the case's frame), IDs, velocities and every scalar field.
+void read_particles(hid_t part, const std::string &file, Snapshot &s) {
+    Handle coords(H5Dopen2(part, "Coordinates", H5P_DEFAULT), H5Dclose,
+                  file + ": PartType0/Coordinates is missing");
+    Handle cspace(H5Dget_space(coords), H5Sclose, file + ": dataspace");
+    hsize_t dims[2] = {0, 0};
+    if (H5Sget_simple_extent_ndims(cspace) != 2)
+        throw IoError(file + ": Coordinates must be N x 3");
+    H5Sget_simple_extent_dims(cspace, dims, nullptr);
+    const hsize_t n = dims[0];
+    s.coordinates.resize(n);
+    read_dataset(part, "Coordinates", H5T_NATIVE_DOUBLE, s.coordinates.data(), n * 3, file);
+    for (auto &c : s.coordinates)
+        for (std::size_t a = 0; a < 3; ++a) c[a] += s.box_lo[a];
+    s.ids.resize(n);
+    read_dataset(part, "ParticleIDs", H5T_NATIVE_UINT64, s.ids.data(), n, file);
+    for (const std::string &name : dataset_names(part, file)) {
+        if (name == fields::coordinates.hdf5_name || name == fields::particle_ids.hdf5_name)
+            continue;
+        if (name == fields::velocities.hdf5_name) {
+            s.velocities.resize(n);
+            read_dataset(part, name, H5T_NATIVE_DOUBLE, s.velocities.data(), n * 3, file);
+            continue;
+        }
+        const FieldDescriptor *field = fields::find_hdf5(name);
+        if (!field) throw IoError(fmt::format("{}: PartType0/{} is not a known field", file, name));
+        std::vector<Real> values(n);
+        read_dataset(part, name, H5T_NATIVE_DOUBLE, values.data(), n, file);
+        s.add(*field, std::move(values));
+    }
 }
 
 } // namespace
@@ -307,68 +366,17 @@ Snapshot read_snapshot_hdf5(const std::filesystem::path &path) {
               file + ": not an HDF5 file (or unreadable)");
     if (H5Lexists(h5, "Header", H5P_DEFAULT) <= 0 || H5Lexists(h5, "PartType0", H5P_DEFAULT) <= 0)
         throw IoError(file + ": not a particula snapshot (no /Header or /PartType0)");
-    Snapshot s;
-    {
-        Handle header(H5Gopen2(h5, "Header", H5P_DEFAULT), H5Gclose, file + ": /Header");
-        s.time = read_attr_array<double>(header, "Time", file).at(0);
-        s.dimension = read_attr_array<int>(header, "Dimension", file).at(0);
-        const auto box = read_attr_array<double>(header, "BoxSize", file);
-        if (box.size() != 3) throw IoError(file + ": BoxSize must have 3 components");
-        std::copy(box.begin(), box.end(), s.box_size.begin());
-        if (H5Aexists(header, "BoxOrigin") > 0) {
-            const auto lo = read_attr_array<double>(header, "BoxOrigin", file);
-            std::copy(lo.begin(), lo.begin() + 3, s.box_lo.begin());
-        }
-    }
+    Snapshot s = read_header(h5, file);
     Handle part(H5Gopen2(h5, "PartType0", H5P_DEFAULT), H5Gclose, file + ": /PartType0");
-    hsize_t count = 0;
-    check(H5Gget_num_objs(part, &count), file + ": /PartType0");
-    auto read_dataset = [&](const std::string &name, hid_t type, void *out, hsize_t expect) {
-        Handle ds(H5Dopen2(part, name.c_str(), H5P_DEFAULT), H5Dclose, file + ": " + name);
-        Handle space(H5Dget_space(ds), H5Sclose, file + ": dataspace");
-        if (static_cast<hsize_t>(H5Sget_simple_extent_npoints(space)) != expect)
-            throw IoError(fmt::format("{}: dataset {} has the wrong size", file, name));
-        if (expect > 0)
-            check(H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out),
-                  fmt::format("{}: cannot read {} (checksum or format error)", file, name));
-    };
-    Handle coords(H5Dopen2(part, "Coordinates", H5P_DEFAULT), H5Dclose,
-                  file + ": PartType0/Coordinates is missing");
-    Handle cspace(H5Dget_space(coords), H5Sclose, file + ": dataspace");
-    hsize_t dims[2] = {0, 0};
-    if (H5Sget_simple_extent_ndims(cspace) != 2)
-        throw IoError(file + ": Coordinates must be N x 3");
-    H5Sget_simple_extent_dims(cspace, dims, nullptr);
-    const hsize_t n = dims[0];
-    s.coordinates.resize(n);
-    read_dataset("Coordinates", H5T_NATIVE_DOUBLE, s.coordinates.data(), n * 3);
-    for (auto &c : s.coordinates)
-        for (std::size_t a = 0; a < 3; ++a) c[a] += s.box_lo[a];
-    s.ids.resize(n);
-    read_dataset("ParticleIDs", H5T_NATIVE_UINT64, s.ids.data(), n);
-    for (hsize_t i = 0; i < count; ++i) {
-        char name[256];
-        H5Gget_objname_by_idx(part, i, name, sizeof name);
-        H5L_info_t linfo;
-        if (H5Lget_info(part, name, &linfo, H5P_DEFAULT) < 0 || linfo.type != H5L_TYPE_HARD)
-            continue; // aliases
-        const std::string nm = name;
-        if (nm == "Coordinates" || nm == "ParticleIDs") continue;
-        if (nm == "Velocities") {
-            s.velocities.resize(n);
-            read_dataset(nm, H5T_NATIVE_DOUBLE, s.velocities.data(), n * 3);
-            continue;
-        }
-        FieldColumn f;
-        f.hdf5_name = nm;
-        f.values.resize(n);
-        read_dataset(nm, H5T_NATIVE_DOUBLE, f.values.data(), n);
-        Handle ds(H5Dopen2(part, name, H5P_DEFAULT), H5Dclose, file + ": " + nm);
-        f.csv_name = read_string_attr(ds, "CsvName");
-        f.description = read_string_attr(ds, "Description");
-        s.fields.push_back(std::move(f));
-    }
+    read_particles(part, file, s);
     return s;
+}
+
+std::unique_ptr<SnapshotWriter> make_hdf5_writer(const std::filesystem::path &dir,
+                                                 const SnapshotInfo &info) {
+    return simple_writer([dir, info](std::size_t index, const Snapshot &s) {
+        write_snapshot_hdf5(dir / (snapshot_stem(index) + ".h5"), s, info);
+    });
 }
 
 } // namespace particula::io

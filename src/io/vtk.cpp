@@ -2,8 +2,6 @@
 
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <map>
 
 #include <fmt/format.h>
 
@@ -13,19 +11,6 @@
 namespace particula::io {
 
 namespace {
-
-std::string vtk_name(const std::string &hdf5_name) {
-    static const std::map<std::string, std::string> names = {
-        {"Densities", "Density"},
-        {"Masses", "Mass"},
-        {"SmoothingLengths", "SmoothingLength"},
-        {"InternalEnergies", "InternalEnergy"},
-        {"Pressures", "Pressure"},
-        {"Heights", "Height"},
-        {"Values", "Value"}};
-    auto it = names.find(hdf5_name);
-    return it == names.end() ? hdf5_name : it->second;
-}
 
 struct Block {
     std::string xml;
@@ -47,7 +32,7 @@ void write_snapshot_vtu(const std::filesystem::path &file, const Snapshot &s) {
     const std::size_t n = s.size();
     std::vector<Block> point_data;
     std::string appended;
-    auto add = [&](std::string &xml, const std::string &type, const std::string &name,
+    auto add = [&](std::string &xml, const std::string &type, std::string_view name,
                    int components, std::string bytes) {
         xml += fmt::format("<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" "
                            "format=\"appended\" offset=\"{}\"/>\n",
@@ -56,15 +41,14 @@ void write_snapshot_vtu(const std::filesystem::path &file, const Snapshot &s) {
     };
     std::string pd = "<PointData>\n";
     for (const auto &f : s.fields)
-        add(pd, "Float64", vtk_name(f.hdf5_name), 1, raw(f.values.data(), n));
+        add(pd, "Float64", f.vtk_name, 1, raw(f.values.data(), n));
     if (!s.velocities.empty())
-        add(pd, "Float64", "Velocity", 3,
-            raw(s.velocities.empty() ? nullptr : s.velocities[0].data(), 3 * n));
+        add(pd, "Float64", fields::velocities.vtk_name, 3, raw(s.velocities[0].data(), 3 * n));
     std::vector<std::int64_t> ids(s.ids.begin(), s.ids.end());
-    add(pd, "Int64", "ParticleID", 1, raw(ids.data(), n));
+    add(pd, "Int64", fields::particle_ids.vtk_name, 1, raw(ids.data(), n));
     pd += "</PointData>\n";
     std::string pts = "<Points>\n";
-    add(pts, "Float64", "Coordinates", 3,
+    add(pts, "Float64", fields::coordinates.vtk_name, 3,
         raw(s.coordinates.empty() ? nullptr : s.coordinates[0].data(), 3 * n));
     pts += "</Points>\n";
     std::vector<std::int64_t> conn(n), offs(n);
@@ -100,6 +84,32 @@ void write_pvd(const std::filesystem::path &file,
                             t, name);
     text += "</Collection>\n</VTKFile>\n";
     write_text_atomically(file, text);
+}
+
+namespace {
+
+/// snapshot_NNNN.vtu per snapshot, and snapshots.pvd rewritten after each one so that an
+/// interrupted run leaves a collection of what it wrote.
+class VtkWriter final : public SnapshotWriter {
+public:
+    explicit VtkWriter(std::filesystem::path dir) : m_dir(std::move(dir)) {}
+    void write(std::size_t index, const Snapshot &s) override {
+        const std::string name = snapshot_stem(index) + ".vtu";
+        write_snapshot_vtu(m_dir / name, s);
+        m_entries.emplace_back(s.time, name);
+        write_pvd(m_dir / "snapshots.pvd", m_entries);
+    }
+
+private:
+    std::filesystem::path m_dir;
+    std::vector<std::pair<Real, std::string>> m_entries;
+};
+
+} // namespace
+
+std::unique_ptr<SnapshotWriter> make_vtk_writer(const std::filesystem::path &dir,
+                                                const SnapshotInfo &) {
+    return std::make_unique<VtkWriter>(dir);
 }
 
 } // namespace particula::io

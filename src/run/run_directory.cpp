@@ -7,7 +7,6 @@
 
 #include "particula/io/atomic_file.hpp"
 #include "particula/io/csv.hpp"
-#include "particula/io/vtk.hpp"
 #include "particula/run/build_info.hpp"
 
 namespace particula::run {
@@ -51,47 +50,41 @@ std::string now_iso() {
     return buf;
 }
 
+/// Files a run writes beside case.toml and run.json: every snapshot writer names its files
+/// snapshot*, curves are exact_* and interpolant_*, plots plot_*.
 bool is_run_output(const std::string &name) {
-    for (const char *prefix : {"snapshot_", "exact_", "interpolant_", "plot_"})
+    for (const char *prefix : {"snapshot", "exact_", "interpolant_", "plot_"})
         if (name.rfind(prefix, 0) == 0) return true;
-    return name == "diagnostics.csv" || name == "snapshots.pvd";
+    return name == "diagnostics.csv";
 }
 
 } // namespace
 
 RunDirectory::RunDirectory(fs::path dir, std::string case_name, std::string method,
-                           std::string resolved_case, int threads, bool csv, bool vtk)
-    : m_dir(std::move(dir)), m_case(std::move(case_name)), m_method(std::move(method)),
-      m_resolved(std::move(resolved_case)), m_threads(threads), m_csv(csv), m_vtk(vtk),
-      m_started(now_iso()) {
+                           std::string resolved_case, int threads,
+                           const std::vector<io::WriterFactory> &writers)
+    : m_dir(std::move(dir)),
+      m_info{std::move(method), std::move(case_name), std::move(resolved_case), version(),
+             git_revision(), compiler()},
+      m_threads(threads), m_started(now_iso()) {
     fs::create_directories(m_dir);
     // A previous run's outputs would mix with this one's: remove them (only in a run directory).
     if (fs::exists(m_dir / "run.json"))
         for (const auto &entry : fs::directory_iterator(m_dir))
             if (entry.is_regular_file() && is_run_output(entry.path().filename().string()))
                 fs::remove(entry.path());
-    io::write_text_atomically(m_dir / "case.toml", m_resolved);
+    io::write_text_atomically(m_dir / "case.toml", m_info.resolved_case);
+    for (const io::WriterFactory make : writers) m_writers.push_back(make(m_dir, m_info));
 }
 
-void RunDirectory::write_snapshot(std::size_t index, const Snapshot &s, std::size_t step) {
-    const std::string stem = fmt::format("snapshot_{:04}", index);
-    io::SnapshotInfo info{m_method,
-                          m_case,
-                          m_resolved,
-                          version(),
-                          git_revision(),
-                          compiler(),
-                          static_cast<std::int64_t>(step)};
-    io::write_snapshot_hdf5(m_dir / (stem + ".h5"), s, info);
-    if (m_csv) io::write_snapshot_csv(m_dir / (stem + ".csv"), s);
-    for (const auto &curve : s.curves)
-        io::write_table_csv(m_dir / fmt::format("{}_{:04}.csv", curve.name, index), curve.table);
-    if (m_vtk) {
-        io::write_snapshot_vtu(m_dir / (stem + ".vtu"), s);
-        m_pvd.emplace_back(s.time, stem + ".vtu");
-        io::write_pvd(m_dir / "snapshots.pvd", m_pvd);
-    }
+void RunDirectory::write_snapshot(std::size_t index, Snapshot s, std::size_t step) {
+    s.step = step;
+    for (const auto &writer : m_writers) writer->write(index, s);
     m_snapshots.emplace_back(index, s.time);
+}
+
+void RunDirectory::finish_snapshots() {
+    for (const auto &writer : m_writers) writer->finish();
 }
 
 void RunDirectory::add_diagnostics(Real time, std::size_t step, Real dt, std::size_t particles,
@@ -124,7 +117,7 @@ void RunDirectory::write_run_json(const RunStatus &st) {
         "  \"steps\": {},\n  \"particles\": {},\n  \"wall_time_s\": {:.6f},\n"
         "  \"snapshots\": [{}]\n}}\n",
         json_string(version()), json_string(git_revision()), json_string(compiler()),
-        json_string(m_case), json_string(m_method), m_threads, json_string(m_started),
+        json_string(m_info.run_name), json_string(m_info.method), m_threads, json_string(m_started),
         json_string(st.status), json_string(st.error), st.time, st.steps, st.particles,
         st.wall_seconds, snaps);
     io::write_text_atomically(m_dir / "run.json", text);

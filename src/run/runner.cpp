@@ -9,6 +9,9 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "particula/io/csv.hpp"
+#include "particula/io/hdf5_snapshot.hpp"
+#include "particula/io/vtk.hpp"
 #include "particula/run/progress.hpp"
 #include "particula/run/registry.hpp"
 #include "particula/run/run_directory.hpp"
@@ -18,7 +21,7 @@ namespace particula::run {
 namespace fs = std::filesystem;
 
 PreparedRun prepare(io::Config config) {
-    PreparedRun run{std::move(config), nullptr, {}, {}, 0, {}, true, 0, true, false};
+    PreparedRun run{.config = std::move(config)};
     auto &cfg = run.config;
     std::vector<std::string> names;
     for (const auto &m : methods()) names.push_back(m.name);
@@ -50,8 +53,10 @@ PreparedRun prepare(io::Config config) {
     run.output_initial = cfg.boolean("output.initial", true);
     run.diagnostics_every = cfg.integer("output.diagnostics_every", 0, io::Bounds::non_negative());
     const int dim = run.sim->dimension();
-    run.write_csv = cfg.boolean("output.csv", dim == 1);
-    run.write_vtk = cfg.boolean("output.vtk", dim > 1);
+    // The snapshot writers: HDF5 and the curves always, CSV and VTK as the case asks.
+    run.writers = {io::make_hdf5_writer, io::make_curves_writer};
+    if (cfg.boolean("output.csv", dim == 1)) run.writers.push_back(io::make_csv_writer);
+    if (cfg.boolean("output.vtk", dim > 1)) run.writers.push_back(io::make_vtk_writer);
     cfg.check_all_used();
     return run;
 }
@@ -93,7 +98,7 @@ RunSummary execute(PreparedRun &run, const RunOptions &options) {
     std::optional<RunDirectory> dir;
     if (!options.output_dir.empty())
         dir.emplace(options.output_dir, run.config.name(), run.method, run.config.resolved_toml(),
-                    threads, run.write_csv, run.write_vtk);
+                    threads, run.writers);
 
     RunSummary summary;
     RunStatus status{"running", "", 0, sim.particle_count(), 0, sim.time()};
@@ -153,6 +158,7 @@ RunSummary execute(PreparedRun &run, const RunOptions &options) {
         if (dir) {
             try {
                 dir->write_snapshot(index, sim.snapshot(), summary.steps);
+                dir->finish_snapshots();
                 dir->flush_diagnostics();
             } catch (const Error &) {
                 // The state itself may be unwritable; run.json still says what happened.
@@ -174,6 +180,7 @@ RunSummary execute(PreparedRun &run, const RunOptions &options) {
         status.particles = summary.particles;
         status.wall_seconds = summary.wall_seconds;
         status.time = sim.time();
+        dir->finish_snapshots();
         dir->flush_diagnostics();
         dir->write_run_json(status);
     }

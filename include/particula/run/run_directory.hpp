@@ -1,15 +1,16 @@
 #pragma once
-// The files of a run directory: case.toml, snapshot_NNNN.h5 (+ .csv in 1D, + .vtu and
-// snapshots.pvd when asked), <curve>_NNNN.csv, diagnostics.csv and run.json.  Every file is
-// written atomically.
+// The files of a run directory: case.toml, diagnostics.csv, run.json, and whatever its snapshot
+// writers write (snapshot_NNNN.h5, .csv, .vtu and snapshots.pvd, <curve>_NNNN.csv: see
+// io/snapshot_writer.hpp).  Every file is written atomically.
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "particula/core/simulation.hpp"
 #include "particula/core/table.hpp"
-#include "particula/io/hdf5_snapshot.hpp"
+#include "particula/io/snapshot_writer.hpp"
 
 namespace particula::run {
 
@@ -24,12 +25,18 @@ struct RunStatus {
 
 class RunDirectory {
 public:
+    /// Creates `dir` (removing a previous run's outputs there) and writes case.toml; `writers`
+    /// make the snapshot writers of the run.
     RunDirectory(std::filesystem::path dir, std::string case_name, std::string method,
-                 std::string resolved_case, int threads, bool csv, bool vtk);
+                 std::string resolved_case, int threads,
+                 const std::vector<io::WriterFactory> &writers);
 
     const std::filesystem::path &path() const { return m_dir; }
 
-    void write_snapshot(std::size_t index, const Snapshot &s, std::size_t step);
+    /// Hand output number `index`, taken after `step` steps, to every writer.
+    void write_snapshot(std::size_t index, Snapshot s, std::size_t step);
+    /// After the last snapshot: lets every writer complete its files.
+    void finish_snapshots();
     void add_diagnostics(Real time, std::size_t step, Real dt, std::size_t particles,
                          const std::vector<Total> &totals, double wall);
     void flush_diagnostics();
@@ -37,11 +44,10 @@ public:
 
 private:
     std::filesystem::path m_dir;
-    std::string m_case, m_method, m_resolved;
+    io::SnapshotInfo m_info;
     int m_threads;
-    bool m_csv, m_vtk;
+    std::vector<std::unique_ptr<io::SnapshotWriter>> m_writers;
     Table m_diagnostics;
-    std::vector<std::pair<Real, std::string>> m_pvd;
     std::vector<std::pair<std::size_t, Real>> m_snapshots;
     std::string m_started;
 };

@@ -9,10 +9,12 @@
 
 #include "particula/core/simulation.hpp"
 #include "particula/io/config.hpp"
+#include "particula/io/snapshot_writer.hpp"
 
 namespace particula::run {
 
-/// A case read and validated, its simulation built; nothing written yet.
+/// A case read and validated, its simulation built; nothing written yet.  Built with named
+/// fields: `PreparedRun{.config = ..., .sim = ..., .t_end = 1, ...}`.
 struct PreparedRun {
     io::Config config;
     std::unique_ptr<Simulation> sim;
@@ -22,8 +24,8 @@ struct PreparedRun {
     std::vector<Real> output_times; ///< increasing, the last one is t_end
     bool output_initial = true;
     std::int64_t diagnostics_every = 0; ///< 0: a diagnostics row at output times only
-    bool write_csv = true;
-    bool write_vtk = false;
+    /// The formats of the run directory (see io/snapshot_writer.hpp), chosen by prepare().
+    std::vector<io::WriterFactory> writers;
 };
 
 /// Read the driver's keys (method, description, time.end, output.*), build the method and reject

@@ -184,19 +184,19 @@ Snapshot CharacteristicSimulation::snapshot() const {
     s.box_lo = {d.xmin, 0, 0};
     s.box_size = {d.length(), 0, 0};
     s.periodic = {d.periodic, false, false};
-    FieldColumn masses{"Masses", "m", "particle mass rho J dx0", {}};
-    FieldColumn dens{"Densities", "rho", "density", {}};
-    FieldColumn jac{"Jacobians", "J", "Jacobian dx/dx0 of the flow map", {}};
+    std::vector<Real> masses, dens, jac; // masses rho J dx0
     for (std::size_t k = 0; k < m_n; ++k) {
         const std::size_t j = order[k];
         s.coordinates.push_back({xw[j], 0, 0});
         s.velocities.push_back({m_velocity(x[j]).v, 0, 0});
         s.ids.push_back(ParticleId(j + 1));
-        masses.values.push_back(m[j]);
-        dens.values.push_back(rho[j]);
-        jac.values.push_back(J[j]);
+        masses.push_back(m[j]);
+        dens.push_back(rho[j]);
+        jac.push_back(J[j]);
     }
-    s.fields = {std::move(masses), std::move(dens), std::move(jac)};
+    s.add(fields::masses, std::move(masses));
+    s.add(fields::densities, std::move(dens));
+    s.add(fields::jacobians, std::move(jac));
 
     // The exact density over the domain; on an open domain also over wherever particles went.
     Real lo = d.xmin, hi = d.xmax;

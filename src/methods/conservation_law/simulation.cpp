@@ -138,10 +138,8 @@ Snapshot ConservationLawSimulation::snapshot() const {
         s.velocities.push_back({f.df(p.u[i]), 0, 0});
     }
     s.ids = p.id;
-    s.fields.push_back({"Values", "u", "the conserved scalar u", p.u});
-    s.fields.push_back({"ShockFlags", "shock",
-                        "1 for shock particles (merged, or overtaken by a tracked shock)",
-                        p.shock});
+    s.add(fields::conserved_values, p.u);
+    s.add(fields::shock_flags, p.shock);
     s.scheme = {
         {"Method", "Farjoun-Seibold conservative particle method"},
         {"Flux", f.name()},

@@ -30,7 +30,7 @@ public:
             s.coordinates.push_back({m_solver.center(i), 0, 0});
             s.ids.push_back(ParticleId(i + 1));
         }
-        s.fields.push_back({"Values", "u", "cell average of u", m_solver.values()});
+        s.add(fields::conserved_values, m_solver.values());
         s.scheme = {{"Method", "finite volume: Godunov flux, MUSCL, SSP-RK2"},
                     {"Flux", p.flux.name()}};
         if (p.has_exact()) {

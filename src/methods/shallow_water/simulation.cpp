@@ -28,11 +28,11 @@ Snapshot ShallowWaterSimulation::snapshot() const {
         snap.velocities[i] = {s.u()[i], 0, 0};
     }
     snap.ids = s.ids();
-    snap.fields.push_back({"Heights", "depth", "Water depth h of the particles", s.h()});
-    snap.fields.push_back({"Masses", "m", "Masses (h times length) of the particles", s.m()});
+    snap.add(fields::depths, s.h());
+    snap.add(fields::masses, s.m()); // h times length
     std::vector<Real> bed(n);
     for (std::size_t i = 0; i < n; ++i) bed[i] = s.bed(s.x()[i]);
-    snap.fields.push_back({"Bathymetry", "b", "Bed elevation b at the particles", bed});
+    snap.add(fields::bed_elevations, std::move(bed));
     if (m_exact) {
         Curve c{"exact", Table({"x", "depth", "vx"})};
         const int samples = 2001;

@@ -44,17 +44,16 @@ public:
             s.coordinates[i] = pad3(x[i]);
             s.velocities[i] = pad3(v[i]);
         }
-        auto col = [&](const char *h5, const char *csv, const char *what, std::span<const Real> f) {
-            s.fields.push_back({h5, csv, what, std::vector<Real>(f.begin(), f.end())});
+        auto col = [&](const FieldDescriptor &field, std::span<const Real> f) {
+            s.add(field, std::vector<Real>(f.begin(), f.end()));
         };
-        col("Masses", "m", "particle mass", m_solver.m());
-        col("Densities", "rho", "density by kernel summation", m_solver.rho());
-        col("InternalEnergies", "e", "specific internal energy", m_solver.e());
-        col("Pressures", "p", "pressure", m_solver.p());
-        col("SmoothingLengths", "h", "smoothing length h = eta (m/rho)^(1/D)", m_solver.h());
-        col("ViscosityParameters", "alpha", "artificial viscosity parameter", m_solver.alpha());
-        col("DiffusionParameters", "alpha_u", "artificial conductivity parameter",
-            m_solver.alpha_u());
+        col(fields::masses, m_solver.m());
+        col(fields::densities, m_solver.rho()); // by kernel summation
+        col(fields::internal_energies, m_solver.e());
+        col(fields::pressures, m_solver.p());
+        col(fields::smoothing_lengths, m_solver.h()); // h = eta (m/rho)^(1/D)
+        col(fields::viscosity_parameters, m_solver.alpha());
+        col(fields::diffusion_parameters, m_solver.alpha_u());
         if (m_exact.at) s.curves.push_back({"exact", exact_curve()});
         const auto &set = m_solver.settings();
         s.scheme = {{"Formulation", to_string(set.scheme)},

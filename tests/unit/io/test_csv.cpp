@@ -13,7 +13,7 @@ TEST(Csv, SnapshotColumnsAreNamedAndRoundTrip) {
     s.coordinates = {{0.1, 0.2, 0}, {1.0 / 3.0, -2e-17, 0}};
     s.velocities = {{1, 2, 0}, {3, 4, 0}};
     s.ids = {1, 2};
-    s.fields.push_back({"Densities", "rho", "density", {1.25, 0.1}});
+    s.add(fields::densities, {1.25, 0.1});
     const std::string text = io::snapshot_csv(s);
     EXPECT_EQ(text.substr(0, text.find('\n')), "x,y,vx,vy,rho");
     const auto dir = std::filesystem::temp_directory_path() / "particula_test_csv";

@@ -27,8 +27,8 @@ Snapshot example(std::size_t n) {
         rho[i] = 1 + x;
         h[i] = 0.01 * (1 + x);
     }
-    s.fields.push_back({"Densities", "rho", "Mass densities", rho});
-    s.fields.push_back({"SmoothingLengths", "h", "Smoothing lengths", h});
+    s.add(fields::densities, rho);
+    s.add(fields::smoothing_lengths, h);
     return s;
 }
 
@@ -36,10 +36,12 @@ Snapshot example(std::size_t n) {
 
 TEST(Hdf5Snapshot, RoundTripThroughTheHdf5Library) {
     const auto file = std::filesystem::temp_directory_path() / "particula_roundtrip.h5";
-    const Snapshot s = example(100000); // more than one chunk
-    io::write_snapshot_hdf5(file, s, {"sph", "test", "x = 1\n", "0.1", "abc", "g++", 7});
+    Snapshot s = example(100000); // more than one chunk
+    s.step = 7;
+    io::write_snapshot_hdf5(file, s, {"sph", "test", "x = 1\n", "0.1", "abc", "g++"});
     const Snapshot r = io::read_snapshot_hdf5(file);
     EXPECT_EQ(r.time, s.time);
+    EXPECT_EQ(r.step, 7u);
     EXPECT_EQ(r.dimension, 3);
     EXPECT_EQ(r.box_size, s.box_size);
     EXPECT_EQ(r.box_lo, s.box_lo);
@@ -62,7 +64,7 @@ TEST(Hdf5Snapshot, RoundTripThroughTheHdf5Library) {
 
 TEST(Hdf5Snapshot, SwiftLayoutThatYtAndSwiftsimioRead) {
     const auto file = std::filesystem::temp_directory_path() / "particula_layout.h5";
-    io::write_snapshot_hdf5(file, example(10), {"sph", "test", "", "0.1", "abc", "g++", 0});
+    io::write_snapshot_hdf5(file, example(10), {"sph", "test", "", "0.1", "abc", "g++"});
     hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     ASSERT_GE(f, 0);
     for (const char *g : {"/Header", "/Units", "/RuntimePars", "/Policy", "/Parameters",

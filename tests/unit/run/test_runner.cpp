@@ -41,7 +41,7 @@ public:
             s.coordinates.push_back({m_x[i], 0, 0});
             s.ids.push_back(i + 1);
         }
-        s.fields.push_back({"Masses", "m", "masses", std::vector<Real>(m_x.size(), 1.0)});
+        s.add(fields::masses, std::vector<Real>(m_x.size(), 1.0));
         Table exact({"x", "m"});
         exact.add_row({0, 1});
         s.curves.push_back({"exact", exact});
@@ -61,16 +61,14 @@ private:
 };
 
 run::PreparedRun make_run(const std::string &toml, Real dt, Real fail_at = -1) {
-    run::PreparedRun r{io::Config::from_string(toml, "decay.toml"),
-                       std::make_unique<Decay>(4, dt, fail_at),
-                       "decay",
-                       "",
-                       1.0,
-                       {0.25, 0.5, 1.0},
-                       true,
-                       3,
-                       true,
-                       false};
+    run::PreparedRun r{.config = io::Config::from_string(toml, "decay.toml"),
+                       .sim = std::make_unique<Decay>(4, dt, fail_at),
+                       .method = "decay",
+                       .t_end = 1.0,
+                       .output_times = {0.25, 0.5, 1.0},
+                       .diagnostics_every = 3,
+                       .writers = {io::make_hdf5_writer, io::make_curves_writer,
+                                   io::make_csv_writer}};
     return r;
 }
 
