@@ -1,9 +1,9 @@
 #!/bin/sh
 # Whole-run benchmark of the SPH cases: wall time, steps and particle updates per second for each
 # built-in SPH case, on 1 and 2 threads, as CSV on stdout.
-#   bench/run_sph_cases.sh [build/particula] [case ...]
+#   bench/run_sph_cases.sh [build/release/particula] [case ...]
 set -eu
-exe=${1:-build/particula}
+exe=${1:-build/release/particula}
 [ $# -gt 0 ] && shift
 cases=${*:-"sod sod_3d sedov_2d noh_2d gresho_2d"}
 out=$(mktemp -d)

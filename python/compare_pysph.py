@@ -7,7 +7,7 @@ PySPH's example pysph.examples.gas_dynamics.sod_shocktube: x in [-0.5, 0.5], x0 
 L1 = mean over particles of |rho_i - rho_exact(x_i)| against Toro's exact solution, and the wall
 time of the whole run (start-up included).
 
-Usage: python3 python/compare_pysph.py [--particula build/particula] [--scheme mpm]
+Usage: python3 python/compare_pysph.py [--particula build/release/particula] [--scheme mpm]
 PySPH is optional (Debian: apt-get install python3-pysph); without it only particula runs.
 """
 import argparse
@@ -127,7 +127,7 @@ def run_pysph(scheme, t_end, threads):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--particula", default="build/particula")
+    ap.add_argument("--particula", default="build/release/particula")
     ap.add_argument("--scheme", default="mpm", help="PySPH scheme (mpm is its grad-h scheme)")
     ap.add_argument("--tf", type=float, default=0.15)
     ap.add_argument("--threads", type=int, default=1)

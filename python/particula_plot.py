@@ -26,6 +26,8 @@ try:
 except ImportError:  # CSV is enough for 1D runs
     h5py = None
 
+# Axis labels by CSV name; a field not listed here is labelled with the Description its
+# descriptor (include/particula/core/fields.hpp) wrote into the HDF5 snapshot.
 LABELS = {
     "rho": r"density $\rho$",
     "u": "$u$",
@@ -50,8 +52,13 @@ def read_csv(path):
     return {n: data[:, i] for i, n in enumerate(names)}
 
 
+def decoded(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
 def read_h5(path):
-    """Particle columns of an HDF5 snapshot under their CSV names, plus header facts."""
+    """Particle columns of an HDF5 snapshot under their CSV names, plus header facts; the
+    descriptions of the columns go into LABELS where it has none."""
     with h5py.File(path, "r") as f:
         head = f["Header"].attrs
         dim = int(np.ravel(head["Dimension"])[0])
@@ -73,7 +80,9 @@ def read_h5(path):
             csv = ds.attrs.get("CsvName")
             if csv is None or ds.ndim != 1:
                 continue
-            cols[csv.decode() if isinstance(csv, bytes) else str(csv)] = ds[...]
+            cols[decoded(csv)] = ds[...]
+            if "Description" in ds.attrs:
+                LABELS.setdefault(decoded(csv), decoded(ds.attrs["Description"]))
     return dim, time, lo, box, cols
 
 

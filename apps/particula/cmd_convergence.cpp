@@ -1,11 +1,7 @@
-#include <cmath>
-#include <cstdlib>
-
 #include <fmt/format.h>
 
 #include "commands.hpp"
 #include "particula/io/csv.hpp"
-#include "particula/run/build_info.hpp"
 #include "particula/run/convergence.hpp"
 #include "particula/run/progress.hpp"
 #include "particula/run/runner.hpp"
@@ -30,35 +26,9 @@ int cmd_convergence(const CaseOptions &opt, int levels) {
     fmt::print("{}", run::format_table(table));
     io::write_table_csv(out / "convergence.csv", table);
     fmt::print("\nwrote {}\n", (out / "convergence.csv").string());
-    const std::string cmd =
-        fmt::format("{} '{}' '{}' '{}'", run::python_interpreter(),
-                    (run::python_dir() / "plot_convergence.py").string(),
-                    (out / "convergence.csv").string(), (out / "convergence.png").string());
-    if (std::system(cmd.c_str()) != 0) {
-        fmt::print(stderr, "particula: the convergence plot failed (is python3-matplotlib "
-                           "installed? scripts/setup installs it)\n");
-        return 1;
-    }
-    return 0;
-}
-
-int plot_run_directory(const std::filesystem::path &dir) {
-    const std::string cmd =
-        fmt::format("{} '{}' '{}'", run::python_interpreter(),
-                    (run::python_dir() / "particula_plot.py").string(), dir.string());
-    const int rc = std::system(cmd.c_str());
-    if (rc != 0) {
-        fmt::print(stderr, "particula: plotting failed (is python3-matplotlib installed? "
-                           "scripts/setup installs it)\n");
-        return 1;
-    }
-    return 0;
-}
-
-int cmd_plot(const std::string &run_dir) {
-    if (!std::filesystem::is_regular_file(std::filesystem::path(run_dir) / "run.json"))
-        throw InputError(fmt::format("{}: not a run directory (no run.json)", run_dir));
-    return plot_run_directory(run_dir);
+    return run_plot_script("plot_convergence.py",
+                           {(out / "convergence.csv").string(), (out / "convergence.png").string()},
+                           "the convergence plot");
 }
 
 } // namespace particula::cli

@@ -18,7 +18,12 @@ struct CaseOptions {
 /// A built-in case name or a path to a TOML file; InputError if neither exists.
 std::filesystem::path resolve_case(const std::string &case_or_file);
 
-/// Run the plot script over a run directory; returns its exit status.
+/// Run python/<script> with `args` (an argument vector: no shell); on failure say that `what`
+/// failed and return 1, else 0.
+int run_plot_script(const std::string &script, const std::vector<std::string> &args,
+                    const std::string &what);
+
+/// Run the plot script over a run directory; returns 0 or 1 as run_plot_script.
 int plot_run_directory(const std::filesystem::path &dir);
 
 int cmd_list();

@@ -1,8 +1,8 @@
-// The convergence study of the issue: quartic flux at t = 10, six levels from the case's
+// The convergence study of the quartic case: quartic flux at t = 10, six levels from the case's
 // particles.count (what `particula convergence quartic --levels 6` runs), both shock
 // treatments.  With shock location the method is second order (Farjoun & Seibold 2009, Fig. 6);
-// the merge variant is not monotone from level to level (as S7 reports for its Julia code), so
-// the band 1.8 leaves room for that scatter, on every doubling and on the least-squares order.
+// the merge variant is not monotone from level to level, so the band 1.8 leaves room for that
+// scatter, on every doubling and on the least-squares order.
 #include <gtest/gtest.h>
 
 #include <cmath>
