@@ -17,15 +17,15 @@ namespace particula::run {
 /// fields: `PreparedRun{.config = ..., .sim = ..., .t_end = 1, ...}`.
 struct PreparedRun {
     io::Config config;
-    std::unique_ptr<Simulation> sim;
-    std::string method;
-    std::string description;
+    std::unique_ptr<Simulation> sim{};
+    std::string method{};
+    std::string description{};
     Real t_end = 0;
-    std::vector<Real> output_times; ///< increasing, the last one is t_end
+    std::vector<Real> output_times{}; ///< increasing, the last one is t_end
     bool output_initial = true;
     std::int64_t diagnostics_every = 0; ///< 0: a diagnostics row at output times only
     /// The formats of the run directory (see io/snapshot_writer.hpp), chosen by prepare().
-    std::vector<io::WriterFactory> writers;
+    std::vector<io::WriterFactory> writers{};
 };
 
 /// Read the driver's keys (method, description, time.end, output.*), build the method and reject

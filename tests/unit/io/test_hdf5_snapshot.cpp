@@ -139,3 +139,28 @@ TEST(Hdf5Snapshot, EmptySnapshotIsValid) {
     EXPECT_EQ(io::read_snapshot_hdf5(file).size(), 0u);
     std::filesystem::remove(file);
 }
+
+TEST(Hdf5Snapshot, ADatasetNoDescriptorNamesIsAnError) {
+    const auto file = std::filesystem::temp_directory_path() / "particula_unknown_field.h5";
+    io::write_snapshot_hdf5(file, example(4), {});
+    {
+        hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+        const hsize_t n = 4;
+        hid_t space = H5Screate_simple(1, &n, nullptr);
+        const double values[4] = {1, 2, 3, 4};
+        hid_t ds = H5Dcreate2(f, "/PartType0/Temperatures", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT,
+                              H5P_DEFAULT, H5P_DEFAULT);
+        H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values);
+        H5Dclose(ds);
+        H5Sclose(space);
+        H5Fclose(f);
+    }
+    try {
+        io::read_snapshot_hdf5(file);
+        FAIL() << "no error";
+    } catch (const IoError &e) {
+        EXPECT_NE(std::string(e.what()).find("PartType0/Temperatures"), std::string::npos)
+            << e.what();
+    }
+    std::filesystem::remove(file);
+}
