@@ -35,7 +35,7 @@ public:
 
 /// Makes the writer of one format for the run directory `dir`.
 using WriterFactory = std::unique_ptr<SnapshotWriter> (*)(const std::filesystem::path &dir,
-                                                           const SnapshotInfo &info);
+                                                          const SnapshotInfo &info);
 
 /// A writer that only calls `write` for each snapshot (formats that keep no state between
 /// snapshots; what `write` needs, it captures).

@@ -54,8 +54,8 @@ struct Dump {
 Dump read_with_meshio(const fs::path &vtu) {
     const fs::path out = vtu.parent_path() / "dump.txt";
     const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    const int rc = io::run_program({python, PARTICULA_SOURCE_DIR "/tests/unit/io/read_vtu.py",
-                                    vtu.string(), out.string()});
+    const int rc = io::run_program(
+        {python, PARTICULA_SOURCE_DIR "/tests/unit/io/read_vtu.py", vtu.string(), out.string()});
     EXPECT_EQ(rc, 0) << "meshio could not read " << vtu << " (scripts/setup installs "
                      << "python3-meshio)";
     Dump d;
@@ -101,8 +101,7 @@ void round_trip(int dimension) {
                  flat(s.velocities), 3);
     expect_array(d, std::string("point ") + std::string(fields::particle_ids.vtk_name),
                  std::vector<double>(s.ids.begin(), s.ids.end()), 1);
-    for (const auto &f : s.fields)
-        expect_array(d, "point " + std::string(f.vtk_name), f.values, 1);
+    for (const auto &f : s.fields) expect_array(d, "point " + std::string(f.vtk_name), f.values, 1);
     // Nothing else among the point data.
     std::size_t point_arrays = 0;
     for (const auto &[key, values] : d.arrays) point_arrays += key.rfind("point ", 0) == 0;
