@@ -4,7 +4,7 @@
 # 1 and 2 threads; the medians of every phase are printed, then the speed-up from 1 to 2 threads
 # (ratio of the median steps).  The machines are shared and noisy, so
 # compare the two columns of one run, not numbers of different runs.
-#   bench/compare_sph.sh OLD/bench_sph NEW/bench_sph [REPS=5] [OUT.csv]
+#   [SIZES="32 64 128"] bench/compare_sph.sh OLD/bench_sph NEW/bench_sph [REPS=5] [OUT.csv]
 set -euo pipefail
 old=$1 new=$2 reps=${3:-5} out=${4:-compare_sph.csv}
 : >"$out"
@@ -14,7 +14,7 @@ run() { # label binary size threads min_time
 }
 # Sizes one after the other; within a size the thread counts and the builds alternate, so that
 # both the old/new ratio and the 1 -> 2 thread ratio compare runs minutes apart at most.
-for size in 32 64 128; do
+for size in ${SIZES:-32 64 128}; do
   n=$reps min=0.3
   if [ $size -ne 32 ]; then n=$(((reps + 1) / 2)); fi
   if [ $size -eq 128 ]; then min=0.01; fi
