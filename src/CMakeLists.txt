@@ -10,6 +10,10 @@ foreach(m integrators flux exact kernels neighbours mls io)
   endif()
 endforeach()
 
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/problems/CMakeLists.txt")
+  add_subdirectory(problems)
+endif()
+
 foreach(m characteristics conservation_law finite_volume shallow_water sph)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/methods/${m}/CMakeLists.txt")
     add_subdirectory(methods/${m})

@@ -26,5 +26,8 @@ int cmd_run(const CaseOptions &opt, bool plot, const std::atomic<bool> &stop);
 int cmd_verify(const CaseOptions &opt);
 int cmd_convergence(const CaseOptions &opt, int levels);
 int cmd_plot(const std::string &run_dir);
+/// Every key of `method` as a commented case file (the methods when empty); `names_only`: one
+/// key name per line (without METHOD: the driver's keys).
+int cmd_keys(const std::string &method, bool names_only);
 
 } // namespace particula::cli

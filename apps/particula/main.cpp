@@ -61,6 +61,12 @@ int main(int argc, char **argv) {
         ->check(CLI::Range(2, 12));
     auto *plot_cmd = app.add_subcommand("plot", "plot the snapshots of a run directory (PNG)");
     plot_cmd->add_option("run_dir", run_dir, "run directory")->required();
+    std::string keys_method;
+    bool key_names = false;
+    auto *keys_cmd = app.add_subcommand(
+        "keys", "print every key of a method, with defaults, as a case file that runs");
+    keys_cmd->add_option("method", keys_method, "method (without: list the methods)");
+    keys_cmd->add_flag("--names", key_names, "only the key names, one per line");
 
     try {
         app.parse(argc, argv);
@@ -84,6 +90,7 @@ int main(int argc, char **argv) {
         if (app.got_subcommand(verify_cmd)) return cli::cmd_verify(opt);
         if (app.got_subcommand(conv_cmd)) return cli::cmd_convergence(opt, levels);
         if (app.got_subcommand(plot_cmd)) return cli::cmd_plot(run_dir);
+        if (app.got_subcommand(keys_cmd)) return cli::cmd_keys(keys_method, key_names);
     } catch (const InputError &e) {
         fmt::print(stderr, "particula: error: {}\n", e.what());
         return 2;

@@ -1,1 +1,1 @@
-particula_add_module(NAME exact DEPENDS particula::core particula::expr particula::flux particula::io)
+particula_add_module(NAME exact DEPENDS particula::core particula::expr particula::flux)

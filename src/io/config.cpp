@@ -1,5 +1,7 @@
 #include "particula/io/config.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -8,6 +10,8 @@
 
 #include <fmt/format.h>
 #include <toml.hpp>
+
+#include "particula/io/keys.hpp"
 
 namespace particula::io {
 
@@ -49,6 +53,44 @@ std::string type_name(const Value &v) {
 
 std::string format_real(Real v) { return fmt::format("{}", v); }
 
+/// Edit distance (insertions, deletions, substitutions) for close-match suggestions.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diag = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+std::optional<KeyValue> to_key_value(const Value &v) {
+    if (v.is_boolean()) return v.as_boolean();
+    if (v.is_integer()) return std::int64_t(v.as_integer());
+    if (v.is_floating()) return Real(v.as_floating());
+    if (v.is_string()) return v.as_string().str;
+    if (v.is_array()) {
+        std::vector<Real> out;
+        for (const auto &item : v.as_array()) {
+            if (item.is_floating())
+                out.push_back(item.as_floating());
+            else if (item.is_integer())
+                out.push_back(Real(item.as_integer()));
+            else if (item.is_string())
+                out.push_back(expr::evaluate_constant(item.as_string().str));
+            else
+                return std::nullopt;
+        }
+        return out;
+    }
+    return std::nullopt;
+}
+
 } // namespace
 
 bool Bounds::contains(Real v) const {
@@ -69,12 +111,52 @@ std::string Bounds::describe() const {
 }
 
 struct Config::Impl {
+    /// The resolved values seen through KeyValues (defaults and conditions of key tables).
+    struct Resolved final : KeyValues {
+        const Impl *impl = nullptr;
+        std::optional<KeyValue> value(std::string_view key) const override {
+            return impl->resolved_value(key);
+        }
+        bool given(std::string_view key) const override { return impl->find(key) != nullptr; }
+    };
+
     std::string source;
     std::string name;
     Value root = Value(toml::table{});
     Value resolved = Value(toml::table{});
     std::set<std::string> used;
     std::map<std::string, std::string> overrides; ///< key -> the --set text that gave it
+    std::vector<const KeyTable *> tables;          ///< declared keys
+    Resolved values;
+
+    Impl() { values.impl = this; }
+
+    std::optional<KeyValue> resolved_value(std::string_view key) const {
+        const Value *v = &resolved;
+        for (const auto &part : split_key(key)) {
+            if (!v->is_table()) return std::nullopt;
+            auto it = v->as_table().find(part);
+            if (it == v->as_table().end()) return std::nullopt;
+            v = &it->second;
+        }
+        try {
+            return to_key_value(*v);
+        } catch (const expr::ExpressionError &) {
+            return std::nullopt;
+        }
+    }
+
+    /// " (did you mean 'time.end'?)" for the declared key closest to `key`, if close.
+    std::string suggestion(const std::string &key) const {
+        std::string best;
+        std::size_t best_d = std::max<std::size_t>(2, key.size() / 5) + 1;
+        for (const KeyTable *t : tables)
+            for (const Key *k : t->keys()) {
+                const std::size_t d = edit_distance(key, k->name);
+                if (d < best_d) best_d = d, best = k->name;
+            }
+        return best.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", best);
+    }
 
     const Value *find(std::string_view key) const {
         const Value *v = &root;
@@ -369,6 +451,13 @@ void Config::check_all_used() const {
     m_impl->collect_unused(m_impl->root, "", unused);
     if (unused.empty()) return;
     const std::string &key = unused.front();
+    // A declared key that the current choices leave unused: name the choice that enables it.
+    std::vector<const Key *> entries;
+    for (const KeyTable *t : m_impl->tables)
+        for (const Key *k : t->entries(key)) entries.push_back(k);
+    if (!entries.empty())
+        throw InputError(fmt::format("{}: {} is used only when {}", m_impl->where(key), key,
+                                     why_unused(entries, m_impl->values, m_impl->tables)));
     // Name the keys that are read in the same section, to help with typos.
     const auto dot = key.rfind('.');
     const std::string section = dot == std::string::npos ? "" : key.substr(0, dot + 1);
@@ -376,9 +465,22 @@ void Config::check_all_used() const {
     for (const auto &u : m_impl->used)
         if (u.rfind(section, 0) == 0 && u.find('.', section.size()) == std::string::npos)
             known += (known.empty() ? "" : ", ") + u.substr(section.size());
-    m_impl->fail(key, fmt::format("unknown key{}",
+    m_impl->fail(key, fmt::format("unknown key{}{}", m_impl->suggestion(key),
                                   known.empty() ? std::string() : " (known here: " + known + ")"));
 }
+
+void Config::declare(const KeyTable &table) {
+    auto &t = m_impl->tables;
+    if (std::find(t.begin(), t.end(), &table) == t.end()) t.push_back(&table);
+}
+
+const std::vector<const KeyTable *> &Config::declared() const { return m_impl->tables; }
+
+std::optional<KeyValue> Config::resolved_value(std::string_view key) const {
+    return m_impl->resolved_value(key);
+}
+
+const KeyValues &Config::values() const { return m_impl->values; }
 
 std::optional<Real> Config::resolved_real(std::string_view key) const {
     const Value *v = &m_impl->resolved;

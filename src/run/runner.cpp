@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "particula/io/keys.hpp"
 #include "particula/run/progress.hpp"
 #include "particula/run/registry.hpp"
 #include "particula/run/run_directory.hpp"
@@ -20,23 +21,23 @@ namespace fs = std::filesystem;
 PreparedRun prepare(io::Config config) {
     PreparedRun run{std::move(config), nullptr, {}, {}, 0, {}, true, 0, true, false};
     auto &cfg = run.config;
+    io::KeyReader keys(cfg, io::driver_keys());
     std::vector<std::string> names;
     for (const auto &m : methods()) names.push_back(m.name);
-    run.method = cfg.choice("method", names);
-    run.description = cfg.string("description", "");
-    run.t_end = cfg.real("time.end", std::nullopt, io::Bounds::positive());
+    run.method = keys.choice("method", names);
+    run.description = keys.string("description");
+    run.t_end = keys.real("time.end");
     run.sim = find_method(run.method).make(cfg);
 
-    std::vector<Real> times;
-    if (cfg.has("output.times") && cfg.has("output.every"))
+    if (keys.has("output.times") && keys.has("output.every"))
         cfg.fail("output.every", "give either output.times or output.every, not both");
-    if (cfg.has("output.every")) {
-        const Real every = cfg.real("output.every", std::nullopt, io::Bounds::positive());
+    std::vector<Real> times;
+    if (keys.has("output.every")) {
+        const Real every = keys.real("output.every");
         const auto n = static_cast<std::size_t>(std::floor(run.t_end / every * (1 + 1e-12)));
         for (std::size_t k = 1; k <= n; ++k) times.push_back(Real(k) * every);
     } else {
-        times = cfg.reals("output.times", std::vector<Real>{run.t_end},
-                          io::Bounds{0, run.t_end, true, false});
+        times = keys.reals("output.times");
     }
     for (std::size_t i = 1; i < times.size(); ++i)
         if (!(times[i] > times[i - 1]))
@@ -47,11 +48,10 @@ PreparedRun prepare(io::Config config) {
     else
         times.back() = run.t_end;
     run.output_times = times;
-    run.output_initial = cfg.boolean("output.initial", true);
-    run.diagnostics_every = cfg.integer("output.diagnostics_every", 0, io::Bounds::non_negative());
-    const int dim = run.sim->dimension();
-    run.write_csv = cfg.boolean("output.csv", dim == 1);
-    run.write_vtk = cfg.boolean("output.vtk", dim > 1);
+    run.output_initial = keys.boolean("output.initial");
+    run.diagnostics_every = keys.integer("output.diagnostics_every");
+    run.write_csv = keys.boolean("output.csv");
+    run.write_vtk = keys.boolean("output.vtk");
     cfg.check_all_used();
     return run;
 }

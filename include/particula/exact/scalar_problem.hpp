@@ -1,15 +1,7 @@
 #pragma once
 // A scalar conservation-law case as both the particle method and the finite-volume reference
-// read it from a case file, with its exact solution where one is known.  Keys:
-//   equation.flux      "burgers" | "traffic" | "quartic" | "buckley_leverett" | expression in u
-//   equation.a         Buckley-Leverett parameter (default 0.5)
-//   domain.xmin, domain.xmax, domain.periodic (default false)
-//   domain.left, domain.right   "open" (default) | "outflow" | "inflow" (bounded domains)
-//   domain.left_value, domain.right_value   inflow values (default: the initial data there)
-//   initial.kind       "expression" (default) | "riemann"
-//   initial.u          expression in x; initial.jumps = [x...] lists its discontinuities
-//   initial.left, initial.right, initial.x0   the Riemann data
-//   exact.kind         "auto" (default) | "riemann" | "lax_oleinik" | "none"
+// use it, with its exact solution where one is known.  problems/scalar_problem.hpp reads it from
+// a case file.
 #include <functional>
 #include <optional>
 #include <string>
@@ -19,7 +11,6 @@
 #include "particula/exact/scalar_hopf.hpp"
 #include "particula/exact/scalar_riemann.hpp"
 #include "particula/flux/flux.hpp"
-#include "particula/io/config.hpp"
 
 namespace particula::exact {
 
@@ -49,8 +40,5 @@ struct ScalarProblem {
     /// Shock positions of the exact solution in [xmin, xmax] at time t.
     std::vector<Real> exact_shocks(Real t) const;
 };
-
-/// Reads the keys above; throws InputError through cfg.fail with the key and what is allowed.
-ScalarProblem read_scalar_problem(io::Config &cfg);
 
 } // namespace particula::exact

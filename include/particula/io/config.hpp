@@ -1,8 +1,9 @@
 #pragma once
 // Case files: TOML (toml11) read through typed getters.  Every key a getter reads is recorded,
 // with the default it used, in the resolved configuration (written as case.toml of a run); after
-// the method is built, any key nobody read is an error.  Messages name the file, the line, the key
-// and what is allowed.
+// the method is built, any key nobody read is an error: a key of a declared table (keys.hpp)
+// that is unused under the current choices names the choice that enables it, any other is an
+// unknown key.  Messages name the file, the line, the key and what is allowed.
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -16,6 +17,7 @@
 #include "particula/core/error.hpp"
 #include "particula/core/types.hpp"
 #include "particula/expr/expression.hpp"
+#include "particula/io/key_values.hpp"
 
 namespace particula::io {
 
@@ -39,6 +41,8 @@ struct Bounds {
     bool contains(Real v) const;
     std::string describe() const; ///< "> 0", "in [0, 1]", ...
 };
+
+class KeyTable;
 
 class Config {
 public:
@@ -81,6 +85,16 @@ public:
 
     /// Throw InputError for the first key that was given but never read.
     void check_all_used() const;
+
+    /// Make the keys of `table` known to check_all_used (a table declared twice counts once;
+    /// tables are static, they outlive the Config).
+    void declare(const KeyTable &table);
+    const std::vector<const KeyTable *> &declared() const;
+
+    /// The value a getter read for `key` (given or default), if it was read.
+    std::optional<KeyValue> resolved_value(std::string_view key) const;
+    /// The resolved values as KeyValues (for defaults and conditions of a key table).
+    const KeyValues &values() const;
 
     /// The value a getter read for `key` (given or default), if it was read and is a number.
     std::optional<Real> resolved_real(std::string_view key) const;

@@ -7,6 +7,7 @@
 
 #include "particula/core/simulation.hpp"
 #include "particula/io/config.hpp"
+#include "particula/io/keys.hpp"
 
 namespace particula::run {
 
@@ -15,6 +16,8 @@ struct MethodEntry {
     std::string summary;
     /// Build the simulation from a case; reads its keys through the Config getters.
     std::function<std::unique_ptr<Simulation>(io::Config &)> make;
+    /// Every key the method reads (`particula keys METHOD`).
+    const io::KeyTable &(*keys)();
 };
 
 const std::vector<MethodEntry> &methods();

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "particula/methods/characteristics/keys.hpp"
 #include "particula/methods/characteristics/simulation.hpp"
 
 namespace particula::characteristics {
@@ -25,30 +26,29 @@ std::vector<Real> probe_points(const Domain &d) {
 } // namespace
 
 std::unique_ptr<Simulation> make_characteristics(io::Config &cfg) {
+    io::KeyReader r(cfg, keys());
     Settings st;
-    st.domain.xmin = cfg.real("domain.xmin");
-    st.domain.xmax = cfg.real("domain.xmax");
+    st.domain.xmin = r.real("domain.xmin");
+    st.domain.xmax = r.real("domain.xmax");
     if (!(st.domain.xmax > st.domain.xmin))
         cfg.fail("domain.xmax",
                  fmt::format("must be greater than domain.xmin = {}", st.domain.xmin));
-    st.domain.periodic = cfg.boolean("domain.periodic", false);
-    st.count = std::size_t(cfg.integer("particles.count", std::nullopt, io::Bounds::at_least(2)));
+    st.domain.periodic = r.boolean("domain.periodic");
+    st.count = std::size_t(r.integer("particles.count"));
 
-    const expr::Expression v = cfg.expression("velocity.v", {"x"});
+    const expr::Expression v = r.expression("velocity.v");
     std::optional<expr::Expression> dv;
-    if (cfg.has("velocity.dv")) dv = cfg.expression("velocity.dv", {"x"});
-    const expr::Expression rho0 = cfg.expression("initial.rho", {"x"}, "1");
+    if (r.has("velocity.dv")) dv = r.expression("velocity.dv");
+    const expr::Expression rho0 = r.expression("initial.rho");
 
-    const std::string integrator = cfg.choice("time.integrator", {"rk4", "rk2"}, "rk4");
-    st.scheme = integrator == "rk2" ? integrators::Scheme::rk2_midpoint : integrators::Scheme::rk4;
-    if (cfg.has("time.dt") && cfg.has("time.steps"))
+    st.scheme = r.choice("time.integrator", integrator_names());
+    if (r.has("time.dt") && r.has("time.steps"))
         cfg.fail("time.steps", "give either time.dt or time.steps, not both");
-    if (cfg.has("time.steps")) {
-        const auto steps = cfg.integer("time.steps", std::nullopt, io::Bounds::at_least(1));
-        const Real t_end = cfg.real("time.end", std::nullopt, io::Bounds::positive());
-        st.dt = t_end / Real(steps);
+    if (r.has("time.steps")) {
+        const auto steps = r.integer("time.steps");
+        st.dt = r.real("time.end") / Real(steps);
     } else {
-        st.dt = cfg.real("time.dt", 0.01, io::Bounds::positive());
+        st.dt = r.real("time.dt");
     }
 
     const Domain d = st.domain;

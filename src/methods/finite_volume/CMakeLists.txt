@@ -1,1 +1,1 @@
-particula_add_module(NAME finite_volume DIR methods/finite_volume DEPENDS particula::core particula::flux particula::exact particula::io)
+particula_add_module(NAME finite_volume DIR methods/finite_volume DEPENDS particula::core particula::flux particula::exact particula::problems particula::io)

@@ -5,7 +5,9 @@
 
 #include <fmt/format.h>
 
+#include "particula/methods/finite_volume/keys.hpp"
 #include "particula/methods/finite_volume/solver.hpp"
+#include "particula/problems/scalar_problem.hpp"
 
 namespace particula::finite_volume {
 
@@ -66,18 +68,11 @@ private:
 } // namespace
 
 std::unique_ptr<Simulation> make_finite_volume(io::Config &cfg) {
-    exact::ScalarProblem problem = exact::read_scalar_problem(cfg);
-    const auto cells =
-        std::size_t(cfg.integer("particles.count", std::nullopt, io::Bounds::at_least(4)));
-    const std::string lim = cfg.choice("finite_volume.limiter", {"minmod", "mc", "none"}, "minmod");
-    const Limiter limiter = lim == "mc"       ? Limiter::mc
-                            : lim == "minmod" ? Limiter::minmod
-                                              : Limiter::none;
-    // A forward-Euler stage of MUSCL is TVD only for cfl <= 1/2 in the worst case.  With the MC
-    // limiter (slopes up to twice the differences) cfl = 0.9 clips smooth slopes and the scheme
-    // drops to first order, so its default is 0.45; minmod keeps order 2 at 0.9 (measured).
-    const Real cfl =
-        cfg.real("time.cfl", limiter == Limiter::mc ? 0.45 : 0.9, io::Bounds{0, 1, true, false});
+    exact::ScalarProblem problem = problems::read_scalar_problem(cfg);
+    io::KeyReader r(cfg, keys());
+    const auto cells = std::size_t(r.integer("particles.count"));
+    const Limiter limiter = r.choice("finite_volume.limiter", limiter_names());
+    const Real cfl = r.real("time.cfl");
     return std::make_unique<FvSimulation>(FvSolver(std::move(problem), cells, limiter, cfl));
 }
 

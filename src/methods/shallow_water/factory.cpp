@@ -1,4 +1,4 @@
-// Reads a shallow-water case: every key through the Config getters, validated here.
+// Reads a shallow-water case: every key through the key table of keys.cpp, validated here.
 #include "particula/methods/shallow_water/factory.hpp"
 
 #include <cmath>
@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "particula/exact/shallow_water.hpp"
+#include "particula/methods/shallow_water/keys.hpp"
 #include "particula/methods/shallow_water/simulation.hpp"
 #include "particula/methods/shallow_water/solver.hpp"
 
@@ -14,60 +15,33 @@ namespace particula::shallow_water {
 
 namespace {
 
-using io::Bounds;
-
-void read_mls(io::Config &cfg, Options &o, Real spacing) {
-    o.fit.order = int(cfg.integer("mls.order", 2, Bounds::between(1, 3)));
-    const std::string wname = cfg.choice("mls.weight", mls::weight_kind_names(), "wendland_c2");
-    o.fit.weight.kind = mls::weight_kind_from_name(wname);
-    switch (o.fit.weight.kind) {
-    case mls::WeightKind::inverse_power:
-        o.fit.weight.alpha = cfg.real("mls.alpha", 2, Bounds::between(0, 10));
-        o.fit.weight.epsilon = cfg.real("mls.epsilon", 0.1, Bounds::between(1e-6, 10));
-        break;
-    case mls::WeightKind::exponential:
-        o.fit.weight.alpha = cfg.real("mls.alpha", 2, Bounds::between(0, 50));
-        break;
-    case mls::WeightKind::gaussian:
-        o.fit.weight.alpha = cfg.real("mls.alpha", 6.25, Bounds::between(0, 100));
-        break;
-    case mls::WeightKind::wendland_c2:
-        break;
-    }
-    o.fit.max_condition = cfg.real("mls.max_condition", 1e8, Bounds::between(10, 1e14));
-    const int np = mls::basis_size(1, o.fit.order);
-    o.stencil_count =
-        std::size_t(cfg.integer("mls.count", 2 * np + 1, Bounds::between(np + 1, 64)));
-    o.radius_factor = cfg.real("mls.radius_factor", 1.5, Bounds::between(1.01, 10));
-    const std::string mode = cfg.choice("mls.neighbours", {"nearest", "radius"}, "nearest");
-    o.neighbours = mode == "nearest" ? NeighbourMode::nearest : NeighbourMode::radius;
-    if (o.neighbours == NeighbourMode::radius)
-        o.radius = spacing * cfg.real("mls.radius", 3.5, Bounds::between(0.5, 100));
+void read_mls(io::KeyReader &r, Options &o, Real spacing) {
+    o.fit.order = int(r.integer("mls.order"));
+    o.fit.weight.kind = mls::weight_kind_from_name(r.choice("mls.weight"));
+    if (o.fit.weight.kind != mls::WeightKind::wendland_c2)
+        o.fit.weight.alpha = r.real("mls.alpha");
+    if (o.fit.weight.kind == mls::WeightKind::inverse_power)
+        o.fit.weight.epsilon = r.real("mls.epsilon");
+    o.fit.max_condition = r.real("mls.max_condition");
+    o.stencil_count = std::size_t(r.integer("mls.count"));
+    o.radius_factor = r.real("mls.radius_factor");
+    o.neighbours = r.choice("mls.neighbours", neighbour_names());
+    if (o.neighbours == NeighbourMode::radius) o.radius = spacing * r.real("mls.radius");
 }
 
 } // namespace
 
 std::unique_ptr<Simulation> make_shallow_water(io::Config &cfg) {
+    io::KeyReader r(cfg, keys());
     Options o;
-    o.gravity = cfg.real("physics.gravity", 9.81, Bounds::positive());
+    o.gravity = r.real("physics.gravity");
     const Real g = o.gravity;
-    const std::string kind = cfg.choice(
-        "initial.kind", {"expression", "lake_at_rest", "dam_break", "simple_wave", "thacker"},
-        "expression");
-
-    // Domain: the Thacker bowl has its own natural default.
-    const Real lo_def = kind == "thacker" ? -2.0 : 0.0, hi_def = kind == "thacker" ? 2.0 : 1.0;
-    o.lo = cfg.real("domain.lo", lo_def);
-    o.hi = cfg.real("domain.hi", hi_def);
+    const std::string kind = r.choice("initial.kind");
+    o.lo = r.real("domain.lo");
+    o.hi = r.real("domain.hi");
     if (!(o.hi > o.lo)) cfg.fail("domain.hi", fmt::format("must exceed domain.lo = {}", o.lo));
-    const std::string bdef = kind == "simple_wave" ? "periodic"
-                             : kind == "thacker"   ? "open"
-                                                   : "wall";
-    const std::string bname = cfg.choice("domain.boundary", {"periodic", "wall", "open"}, bdef);
-    o.boundary = bname == "periodic" ? Boundary::periodic
-                 : bname == "wall"   ? Boundary::wall
-                                     : Boundary::open;
-    const auto count = std::size_t(cfg.integer("particles.count", 200, Bounds::between(8, 1e8)));
+    o.boundary = r.choice("domain.boundary", boundary_names());
+    const auto count = std::size_t(r.integer("particles.count"));
 
     std::function<Real(Real)> depth, velocity, bed;
     ExactSolution exact;
@@ -76,18 +50,18 @@ std::unique_ptr<Simulation> make_shallow_water(io::Config &cfg) {
     bool drop_dry = false; // expression data: particles only where the depth is positive
 
     if (kind == "expression" || kind == "lake_at_rest") {
-        if (cfg.has("bathymetry") || kind == "lake_at_rest") {
-            auto b = cfg.expression("bathymetry", {"x"}, "0");
+        if (r.has("bathymetry") || kind == "lake_at_rest") {
+            auto b = r.expression("bathymetry");
             bed = [b](Real x) { return b(x); };
             has_bed = true;
         }
         if (kind == "expression") {
-            auto d = cfg.expression("initial.depth", {"x"});
-            auto v = cfg.expression("initial.velocity", {"x"}, "0");
+            auto d = r.expression("initial.depth");
+            auto v = r.expression("initial.velocity");
             depth = [d](Real x) { return d(x); };
             velocity = [v](Real x) { return v(x); };
         } else {
-            const Real eta = cfg.real("initial.surface", 1.0);
+            const Real eta = r.real("initial.surface");
             auto b = bed;
             depth = [eta, b](Real x) { return std::max(eta - b(x), Real(0)); };
             velocity = [](Real) { return 0.0; };
@@ -98,21 +72,18 @@ std::unique_ptr<Simulation> make_shallow_water(io::Config &cfg) {
         drop_dry = true;
     } else if (kind == "dam_break") {
         exact::ShallowWaterState left, right;
-        left.depth = cfg.real("initial.left.depth", std::nullopt, Bounds::non_negative());
-        left.velocity = cfg.real("initial.left.velocity", 0.0);
-        right.depth = cfg.real("initial.right.depth", std::nullopt, Bounds::non_negative());
-        right.velocity = cfg.real("initial.right.velocity", 0.0);
+        left.depth = r.real("initial.left.depth");
+        left.velocity = r.real("initial.left.velocity");
+        right.depth = r.real("initial.right.depth");
+        right.velocity = r.real("initial.right.velocity");
         if (left.depth == 0 && right.depth == 0)
             cfg.fail("initial.left.depth", "one side of the dam must be wet");
-        const Real x0 = cfg.real("initial.x0", 0.5 * (o.lo + o.hi), Bounds{o.lo, o.hi, true, true});
+        const Real x0 = r.real("initial.x0");
         if (right.depth == 0) wet_hi = x0;
         if (left.depth == 0) wet_lo = x0;
         const Real spacing = (wet_hi - wet_lo) / Real(count);
-        // The particle depth is a label carried along (h' = -h u_x): a jump between two
-        // particles never heals, so the step is spread over a few spacings (tanh profile).
-        const Real w =
-            spacing * cfg.real("initial.smoothing", left.depth > 0 && right.depth > 0 ? 1.0 : 0.0,
-                               Bounds::non_negative());
+        // The step is spread over a few spacings (tanh profile): see initial.smoothing.
+        const Real w = spacing * r.real("initial.smoothing");
         depth = [=](Real x) {
             if (w == 0 || left.depth == 0 || right.depth == 0)
                 return x < x0 ? left.depth : right.depth;
@@ -127,17 +98,17 @@ std::unique_ptr<Simulation> make_shallow_water(io::Config &cfg) {
         const exact::ShallowWaterRiemann rp(left, right, g, x0);
         exact = [rp](Real x, Real t) { return rp.sample(x, t); };
     } else if (kind == "simple_wave") {
-        auto d = cfg.expression("initial.depth", {"x"});
-        const Real H = cfg.real("initial.reference_depth", 1.0, Bounds::positive());
+        auto d = r.expression("initial.depth");
+        const Real H = r.real("initial.reference_depth");
         depth = [d](Real x) { return d(x); };
         auto dd = [d](Real x) { return d.jet(x)[1]; };
         const exact::SimpleWave sw(depth, dd, g, H);
         velocity = [sw](Real x) { return sw.initial_velocity(x); };
         exact = [sw](Real x, Real t) { return sw.sample(x, t); };
     } else { // thacker
-        const Real a = cfg.real("thacker.a", 1.0, Bounds::positive());
-        const Real h0 = cfg.real("thacker.h0", 0.5, Bounds::positive());
-        const Real B = cfg.real("thacker.amplitude", 0.5);
+        const Real a = r.real("thacker.a");
+        const Real h0 = r.real("thacker.h0");
+        const Real B = r.real("thacker.amplitude");
         const exact::ThackerBowl tb(a, h0, B, g);
         bed = [tb](Real x) { return tb.bed(x); };
         has_bed = true;
@@ -154,22 +125,15 @@ std::unique_ptr<Simulation> make_shallow_water(io::Config &cfg) {
     }
 
     const Real spacing = (wet_hi - wet_lo) / Real(count);
-    read_mls(cfg, o, spacing);
-    const std::string integ = cfg.choice("time.integrator", {"rk4", "rk2"}, "rk4");
-    o.scheme = integ == "rk4" ? integrators::Scheme::rk4 : integrators::Scheme::rk2_heun;
-    o.cfl = cfg.real("time.cfl", 0.4, Bounds{0, 2, true, false});
-    if (cfg.has("time.dt")) o.dt = cfg.real("time.dt", std::nullopt, Bounds::positive());
-    const std::string visc = cfg.choice("viscosity.model", {"none", "von_neumann_richtmyer"},
-                                        kind == "dam_break" ? "von_neumann_richtmyer" : "none");
-    o.viscosity = visc != "none";
-    if (o.viscosity) {
-        o.viscosity_linear = cfg.real("viscosity.linear", 0.5, Bounds::between(0, 10));
-        o.viscosity_quadratic = cfg.real("viscosity.quadratic", 1.0, Bounds::between(0, 10));
-    }
-    const Real ins =
-        cfg.real("particles.insert_gap", kind == "dam_break" ? 2.5 : 0.0, Bounds::non_negative());
-    const Real mer =
-        cfg.real("particles.merge_gap", kind == "dam_break" ? 0.2 : 0.0, Bounds::non_negative());
+    read_mls(r, o, spacing);
+    o.scheme = r.choice("time.integrator", integrator_names());
+    o.cfl = r.real("time.cfl");
+    if (r.has("time.dt")) o.dt = r.real("time.dt");
+    o.viscosity = r.choice("viscosity.model", viscosity_names());
+    o.viscosity_linear = r.real("viscosity.linear");
+    o.viscosity_quadratic = r.real("viscosity.quadratic");
+    const Real ins = r.real("particles.insert_gap");
+    const Real mer = r.real("particles.merge_gap");
     if (ins > 0 && ins < 2 * mer)
         cfg.fail("particles.insert_gap", "must be 0 (off) or at least twice particles.merge_gap");
     o.max_gap = ins * spacing;
@@ -196,8 +160,8 @@ std::unique_ptr<Simulation> make_shallow_water(io::Config &cfg) {
         {"Description", "Lagrangian shallow-water particles with MLS derivatives"},
         {"MLS order", std::to_string(o.fit.order)},
         {"MLS weight", mls::to_string(o.fit.weight.kind)},
-        {"Integrator", integ},
-        {"Viscosity", visc}};
+        {"Integrator", integrator_names().name(o.scheme)},
+        {"Viscosity", viscosity_names().name(o.viscosity)}};
     try {
         Solver solver(o, p.x, p.h, p.u, p.m, has_bed ? bed : std::function<Real(Real)>{});
         return std::make_unique<ShallowWaterSimulation>(std::move(solver), exact, info);

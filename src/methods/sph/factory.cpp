@@ -1,5 +1,5 @@
-// Reads an SPH case: every key through the Config getters, validated here, then the initial
-// data from the generators of initial.hpp.
+// Reads an SPH case: every key through the key table of keys.cpp, validated here, then the
+// initial data from the generators of initial.hpp.
 #include "particula/methods/sph/factory.hpp"
 
 #include <algorithm>
@@ -12,123 +12,74 @@
 #include "exact_solutions.hpp"
 #include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/initial.hpp"
+#include "particula/methods/sph/keys.hpp"
 #include "particula/methods/sph/simulation.hpp"
 
 namespace particula::sph {
 
 namespace {
 
-Settings read_settings(io::Config &cfg, int dim, kernels::KernelKind &kernel) {
-    using io::Bounds;
+Settings read_settings(io::KeyReader &in, kernels::KernelKind &kernel) {
     Settings s;
-    s.scheme = cfg.choice("sph.scheme", {"gradh", "lecture"}, "gradh") == "gradh" ? Scheme::gradh
-                                                                                  : Scheme::lecture;
-    const std::string kname = cfg.string("sph.kernel", "cubic");
+    s.scheme = in.choice("sph.scheme", scheme_names());
     try {
-        kernel = kernels::kernel_from_name(kname);
+        kernel = kernels::kernel_from_name(in.string("sph.kernel"));
     } catch (const InputError &err) {
-        cfg.fail("sph.kernel", err.what());
+        in.fail("sph.kernel", err.what());
     }
-    // In 1D a B-spline with knot spacing h sums to one on a lattice of spacing h, so h = dx
-    // leaves no lattice bias in the density of a uniform state (with eta = 1.2 the bias of
-    // 0.2% does not shrink with resolution and flattens convergence).
-    const bool bspline =
-        kernel == kernels::KernelKind::cubic || kernel == kernels::KernelKind::quintic;
-    const Real default_eta =
-        dim == 1 && bspline
-            ? Real(1)
-            : kernels::with_kernel<1>(kernel, [](auto k) { return decltype(k)::default_eta; });
-    s.eta = cfg.real("sph.eta", default_eta, Bounds::between(0.8, 3));
-    s.h_tolerance = cfg.real("sph.h_tolerance", 1e-4, Bounds::between(1e-14, 1e-2));
-    s.h_max_iterations = int(cfg.integer("sph.h_max_iterations", 100, Bounds::between(5, 10000)));
-    const std::string eos = cfg.choice("eos.kind", {"ideal", "isothermal"}, "ideal");
-    s.eos = eos == "ideal" ? Eos::ideal : Eos::isothermal;
-    s.gamma = cfg.real("eos.gamma", 1.4, Bounds::above(1));
-    if (s.eos == Eos::isothermal)
-        s.sound_speed = cfg.real("eos.sound_speed", 1, Bounds::positive());
-    s.alpha = cfg.real("sph.viscosity.alpha", 1, Bounds::between(0, 10));
-    s.beta = cfg.real("sph.viscosity.beta", 2, Bounds::between(0, 10));
-    const std::string sw =
-        cfg.choice("sph.viscosity.switch", {"none", "morris_monaghan", "cullen_dehnen"}, "none");
-    s.viscosity_switch = sw == "none"              ? ViscositySwitch::none
-                         : sw == "morris_monaghan" ? ViscositySwitch::morris_monaghan
-                                                   : ViscositySwitch::cullen_dehnen;
-    if (s.viscosity_switch != ViscositySwitch::none) {
-        s.alpha_min = cfg.real("sph.viscosity.alpha_min", 0.1, Bounds::between(0, s.alpha));
-        s.decay_length = cfg.real("sph.viscosity.decay", 0.1, Bounds::between(0.01, 1));
-    }
-    s.balsara = cfg.boolean("sph.viscosity.balsara", dim > 1);
-    s.alpha_u = cfg.real("sph.conductivity.alpha", 1, Bounds::between(0, 10));
-    s.conductivity_switch =
-        cfg.choice("sph.conductivity.switch", {"none", "price_2008"}, "none") == "price_2008";
-    if (s.conductivity_switch)
-        s.conductivity_beta = cfg.real("sph.conductivity.beta", 1, Bounds::between(0, 10));
-    s.cfl = cfg.real("sph.cfl", 0.3, Bounds::between(0.01, 1));
-    s.force_factor = cfg.real("sph.force_factor", 0.25, Bounds::between(0.01, 1));
-    s.dt_max = cfg.real("sph.dt_max", 1e30, Bounds::positive());
-    s.sort_every = int(cfg.integer("sph.sort_every", 16, Bounds::between(0, 1000000)));
-    s.verlet_skin = cfg.real("sph.verlet_skin", 0.15, Bounds::between(0, 1));
+    s.eta = in.real("sph.eta");
+    s.h_tolerance = in.real("sph.h_tolerance");
+    s.h_max_iterations = int(in.integer("sph.h_max_iterations"));
+    s.eos = in.choice("eos.kind", eos_names());
+    s.gamma = in.real("eos.gamma");
+    s.sound_speed = in.real("eos.sound_speed");
+    s.alpha = in.real("sph.viscosity.alpha");
+    s.beta = in.real("sph.viscosity.beta");
+    s.viscosity_switch = in.choice("sph.viscosity.switch", viscosity_switch_names());
+    s.alpha_min = in.real("sph.viscosity.alpha_min");
+    s.decay_length = in.real("sph.viscosity.decay");
+    s.balsara = in.boolean("sph.viscosity.balsara");
+    s.alpha_u = in.real("sph.conductivity.alpha");
+    s.conductivity_switch = in.choice("sph.conductivity.switch", conductivity_switch_names());
+    s.conductivity_beta = in.real("sph.conductivity.beta");
+    s.cfl = in.real("sph.cfl");
+    s.force_factor = in.real("sph.force_factor");
+    s.dt_max = in.real("sph.dt_max");
+    s.sort_every = int(in.integer("sph.sort_every"));
+    s.verlet_skin = in.real("sph.verlet_skin");
     return s;
 }
 
-Primitive read_state(io::Config &cfg, const std::string &prefix, const Settings &s) {
+Primitive read_state(io::KeyReader &in, const std::string &prefix) {
     Primitive w;
-    w.rho = cfg.real(prefix + ".rho", std::nullopt, io::Bounds::positive());
-    w.v = cfg.real(prefix + ".v", 0.0);
-    w.p = cfg.real(prefix + ".p",
-                   s.eos == Eos::ideal ? std::optional<Real>{} : std::optional<Real>{0.0},
-                   io::Bounds::non_negative());
+    w.rho = in.real(prefix + ".rho");
+    w.v = in.real(prefix + ".v");
+    w.p = in.real(prefix + ".p");
     return w;
 }
 
 template <int D>
-Vec<D> read_vec(io::Config &cfg, const std::string &key, Real def) {
-    const auto vals = cfg.reals(key, std::vector<Real>(std::size_t(D), def));
+Vec<D> read_vec(io::KeyReader &in, const std::string &key) {
+    const auto vals = in.reals(key);
     if (vals.size() != std::size_t(D))
-        cfg.fail(key, fmt::format("give {} values, one per axis (domain.dimension = {})", D, D));
+        in.fail(key, fmt::format("give {} values, one per axis (domain.dimension = {})", D, D));
     Vec<D> v;
     for (int a = 0; a < D; ++a) v[a] = vals[std::size_t(a)];
     return v;
 }
 
 template <int D>
-std::unique_ptr<Simulation> build(io::Config &cfg) {
-    using io::Bounds;
+std::unique_ptr<Simulation> build(io::KeyReader &in) {
     kernels::KernelKind kernel = kernels::KernelKind::cubic;
-    Settings s = read_settings(cfg, D, kernel);
-    const std::string kind =
-        cfg.choice("initial.kind", {"riemann", "sedov", "noh", "gresho", "kelvin_helmholtz"});
-    const auto count =
-        std::size_t(cfg.integer("particles.count", std::nullopt, Bounds::between(2, 1 << 24)));
-    const Lattice lattice = cfg.choice("particles.lattice", {"cubic", "bcc"}, "cubic") == "cubic"
-                                ? Lattice::cubic
-                                : Lattice::bcc;
-    // Default domains: tubes [-0.5, 0.5] x [0, 0.125]^(D-1); boxes [-0.5, 0.5]^D, Noh [-1, 1]^D,
-    // Gresho and Kelvin-Helmholtz [0, 1]^D.
-    Real def_lo = -0.5, def_hi = 0.5;
-    if (kind == "noh") def_lo = -1, def_hi = 1;
-    if (kind == "gresho" || kind == "kelvin_helmholtz") def_lo = 0, def_hi = 1;
-    Vec<D> lo = read_vec<D>(cfg, "domain.lo", def_lo);
-    Vec<D> hi;
-    {
-        std::vector<Real> def(static_cast<std::size_t>(D), def_hi);
-        if (kind == "riemann")
-            for (int a = 1; a < D; ++a) def[std::size_t(a)] = lo[a] + 0.125;
-        const auto vals = cfg.reals("domain.hi", def);
-        if (vals.size() != std::size_t(D))
-            cfg.fail("domain.hi", fmt::format("give {} values, one per axis", D));
-        for (int a = 0; a < D; ++a) hi[a] = vals[std::size_t(a)];
-    }
+    Settings s = read_settings(in, kernel);
+    const std::string kind = in.choice("initial.kind");
+    const auto count = std::size_t(in.integer("particles.count"));
+    const Lattice lattice = in.choice("particles.lattice", lattice_names());
+    const Vec<D> lo = read_vec<D>(in, "domain.lo");
+    const Vec<D> hi = read_vec<D>(in, "domain.hi");
     for (int a = 0; a < D; ++a)
-        if (!(hi[a] > lo[a])) cfg.fail("domain.hi", "every upper bound must exceed domain.lo");
-    const std::string def_boundary = kind == "riemann" ? "walls"
-                                     : kind == "noh"   ? "open"
-                                                       : "periodic";
-    const std::string bname =
-        cfg.choice("domain.boundary", {"periodic", "walls", "open"}, def_boundary);
-    const Boundary bkind = bname == "periodic" ? Boundary::periodic
-                           : bname == "walls"  ? Boundary::wall
-                                               : Boundary::open;
+        if (!(hi[a] > lo[a])) in.fail("domain.hi", "every upper bound must exceed domain.lo");
+    const Boundary bkind = in.choice("domain.boundary", boundary_names());
     // Tubes: the boundary applies along x, the other axes are periodic; otherwise to every axis.
     std::array<Boundary, D> boundary{};
     std::array<bool, D> periodic{};
@@ -143,26 +94,20 @@ std::unique_ptr<Simulation> build(io::Config &cfg) {
     for (int a = 0; a < D; ++a) mid[std::size_t(a)] = 0.5 * (lo[a] + hi[a]);
 
     if (kind == "riemann") {
-        const Primitive left = read_state(cfg, "initial.left", s);
-        const Primitive right = read_state(cfg, "initial.right", s);
-        const Real x0 = cfg.real("initial.x0", mid[0]);
-        if (!(x0 > lo[0] && x0 < hi[0]))
-            cfg.fail("initial.x0",
-                     fmt::format("must lie inside the domain ({}, {})", lo[0], hi[0]));
-        const Contrast contrast =
-            cfg.choice("particles.contrast", {"spacing", "mass"}, "spacing") == "spacing"
-                ? Contrast::spacing
-                : Contrast::mass;
+        const Primitive left = read_state(in, "initial.left");
+        const Primitive right = read_state(in, "initial.right");
+        const Real x0 = in.real("initial.x0");
+        const Contrast contrast = in.choice("particles.contrast", contrast_names());
         ic = riemann_tube<D>(box, boundary, x0, left, right, count, lattice, contrast, s);
         if (s.eos == Eos::ideal) {
             exact = riemann_exact(left, right, x0, s.gamma, lo[0], hi[0]);
             if (bkind == Boundary::periodic) exact.at = nullptr; // two interacting interfaces
         }
     } else if (kind == "sedov") {
-        const Real energy = cfg.real("initial.energy", 1.0, Bounds::positive());
-        const Real rho = cfg.real("initial.rho", 1.0, Bounds::positive());
-        const Real p0 = cfg.real("initial.p0", 1e-6, Bounds::non_negative());
-        if (s.eos != Eos::ideal) cfg.fail("eos.kind", "the Sedov blast needs an ideal gas");
+        const Real energy = in.real("initial.energy");
+        const Real rho = in.real("initial.rho");
+        const Real p0 = in.real("initial.p0");
+        if (s.eos != Eos::ideal) in.fail("eos.kind", "the Sedov blast needs an ideal gas");
         ic = uniform_box<D>(box, boundary, count, lattice, rho, internal_energy(s, rho, p0), s);
         Vec<D> c;
         for (int a = 0; a < D; ++a) c[a] = mid[std::size_t(a)];
@@ -170,10 +115,10 @@ std::unique_ptr<Simulation> build(io::Config &cfg) {
                                 [&](auto k) { inject_energy<D, decltype(k)>(ic, c, energy); });
         exact = sedov_exact(D, energy, rho, s.gamma, p0, mid, 0.5 * (hi[0] - lo[0]));
     } else if (kind == "noh") {
-        const Real rho = cfg.real("initial.rho", 1.0, Bounds::positive());
-        const Real speed = cfg.real("initial.speed", 1.0, Bounds::positive());
-        const Real p0 = cfg.real("initial.p0", 1e-6, Bounds::non_negative());
-        if (s.eos != Eos::ideal) cfg.fail("eos.kind", "the Noh problem needs an ideal gas");
+        const Real rho = in.real("initial.rho");
+        const Real speed = in.real("initial.speed");
+        const Real p0 = in.real("initial.p0");
+        if (s.eos != Eos::ideal) in.fail("eos.kind", "the Noh problem needs an ideal gas");
         ic = uniform_box<D>(box, boundary, count, lattice, rho, internal_energy(s, rho, p0), s);
         Vec<D> c;
         for (int a = 0; a < D; ++a) c[a] = mid[std::size_t(a)];
@@ -185,36 +130,33 @@ std::unique_ptr<Simulation> build(io::Config &cfg) {
         exact = noh_exact(D, rho, speed, s.gamma, mid, 0.5 * (hi[0] - lo[0]));
     } else if (kind == "gresho") {
         if constexpr (D != 2) {
-            cfg.fail("initial.kind", "the Gresho vortex is a 2D case (domain.dimension = 2)");
+            in.fail("initial.kind", "the Gresho vortex is a 2D case (domain.dimension = 2)");
         } else {
-            if (s.eos != Eos::ideal) cfg.fail("eos.kind", "the Gresho vortex needs an ideal gas");
-            const Real rho = cfg.real("initial.rho", 1.0, Bounds::positive());
-            const Real p_offset = cfg.real("initial.p0", 0.0, Bounds::non_negative());
+            if (s.eos != Eos::ideal) in.fail("eos.kind", "the Gresho vortex needs an ideal gas");
+            const Real rho = in.real("initial.rho");
+            const Real p_offset = in.real("initial.p0");
             ic = uniform_box<D>(box, boundary, count, lattice, rho, 0, s);
             exact = gresho_exact(rho, p_offset, mid);
             const Vec<D> c{{mid[0], mid[1]}};
             for (std::size_t i = 0; i < ic.x.size(); ++i) {
                 const Vec<D> d = box.separation(ic.x[i], c);
                 const Real r = norm(d);
-                const ExactState st = exact.at(r, 0);
+                const ExactState st = exact.at(in, 0);
                 ic.v[i] = r > 0 ? Vec<D>{{-st.v * d[1] / r, st.v * d[0] / r}} : Vec<D>{};
                 ic.e[i] = internal_energy(s, rho, st.p);
             }
         }
     } else { // kelvin_helmholtz
         if constexpr (D != 2) {
-            cfg.fail("initial.kind", "Kelvin-Helmholtz is a 2D case (domain.dimension = 2)");
+            in.fail("initial.kind", "Kelvin-Helmholtz is a 2D case (domain.dimension = 2)");
         } else {
-            const Real rho_in = cfg.real("initial.rho_inner", 2.0, Bounds::positive());
-            const Real rho_out = cfg.real("initial.rho_outer", 1.0, Bounds::positive());
-            const Real p = cfg.real("initial.p", 2.5, Bounds::positive());
-            const Real speed = cfg.real("initial.speed", 0.5);
-            const Real amp = cfg.real("initial.amplitude", 0.1);
-            const Real sigma = cfg.real("initial.sigma", 0.05 / std::sqrt(2.0), Bounds::positive());
-            const Contrast contrast =
-                cfg.choice("particles.contrast", {"spacing", "mass"}, "spacing") == "spacing"
-                    ? Contrast::spacing
-                    : Contrast::mass;
+            const Real rho_in = in.real("initial.rho_inner");
+            const Real rho_out = in.real("initial.rho_outer");
+            const Real p = in.real("initial.p");
+            const Real speed = in.real("initial.speed");
+            const Real amp = in.real("initial.amplitude");
+            const Real sigma = in.real("initial.sigma");
+            const Contrast contrast = in.choice("particles.contrast", contrast_names());
             ic.box = box;
             ic.boundary = boundary;
             const Real Ly = hi[1] - lo[1], Lx = hi[0] - lo[0];
@@ -244,7 +186,7 @@ std::unique_ptr<Simulation> build(io::Config &cfg) {
             // where y' is the distance from the strip's centre line.  The sharp lattices are
             // stretched along y so that each particle keeps its share of the mass (a stretch
             // map, as Phantom's set-ups do); 0 keeps SWIFT's sharp interfaces.
-            const Real L = cfg.real("initial.smoothing", 0.0, Bounds::between(0, 0.1));
+            const Real L = in.real("initial.smoothing");
             if (L > 0) {
                 const Real ym = lo[1] + 0.5 * Ly;
                 auto ramp = [&](Real y, Real q_out, Real q_in) {
@@ -287,14 +229,14 @@ std::unique_ptr<Simulation> build(io::Config &cfg) {
 } // namespace
 
 std::unique_ptr<Simulation> make_sph(io::Config &cfg) {
-    const auto dim = cfg.integer("domain.dimension", 1, io::Bounds::between(1, 3));
-    switch (dim) {
+    io::KeyReader in(cfg, keys());
+    switch (in.integer("domain.dimension")) {
     case 1:
-        return build<1>(cfg);
+        return build<1>(in);
     case 2:
-        return build<2>(cfg);
+        return build<2>(in);
     default:
-        return build<3>(cfg);
+        return build<3>(in);
     }
 }
 

@@ -8,6 +8,7 @@
 #include "particula/io/config.hpp"
 #include "particula/methods/finite_volume/factory.hpp"
 #include "particula/methods/finite_volume/solver.hpp"
+#include "particula/problems/scalar_problem.hpp"
 
 using particula::Real;
 using namespace particula::finite_volume;
@@ -26,7 +27,7 @@ periodic = {}
 u = "{}"
 )toml",
                                                               periodic, u0));
-    return FvSolver(particula::exact::read_scalar_problem(cfg), n, lim, cfl);
+    return FvSolver(particula::problems::read_scalar_problem(cfg), n, lim, cfl);
 }
 
 Real run_error(FvSolver s, Real t) {
@@ -80,7 +81,7 @@ left = -1
 right = 2
 x0 = 0
 )toml");
-    FvSolver s(particula::exact::read_scalar_problem(cfg), 600, Limiter::minmod, 0.9);
+    FvSolver s(particula::problems::read_scalar_problem(cfg), 600, Limiter::minmod, 0.9);
     while (s.time() < 1) s.step(1);
     const Real e = s.error().l1;
     ASSERT_TRUE(std::isfinite(e));

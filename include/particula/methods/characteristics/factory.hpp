@@ -1,7 +1,6 @@
 #pragma once
-// The characteristics method's entry point for the driver.  Keys: velocity.v, velocity.dv
-// (optional), initial.rho, domain.xmin, domain.xmax, domain.periodic, particles.count, time.dt or
-// time.steps, time.integrator.  See docs/methods/characteristics.md.
+// The characteristics method's entry point for the driver.  Reads the keys of keys.hpp
+// (`particula keys characteristics` prints them).  See docs/methods/characteristics.md.
 #include <memory>
 
 #include "particula/core/simulation.hpp"

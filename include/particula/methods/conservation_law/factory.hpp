@@ -1,8 +1,7 @@
 #pragma once
 // The conservative particle method's entry point for the driver (method "conservation_law").
-// Reads the scalar case keys of exact/scalar_problem.hpp plus particles.count and
-// conservation_law.shocks ("merge" | "track"), conservation_law.d_max (insertion distance in
-// units of the initial spacing, default 4/3).  See docs/methods/conservation_law.md.
+// Reads the keys of keys.hpp (the scalar-problem keys, particles.count, conservation_law.*,
+// source.g); `particula keys conservation_law` prints them.  See docs/methods/conservation_law.md.
 #include <memory>
 
 #include "particula/core/simulation.hpp"

@@ -1,8 +1,7 @@
 #pragma once
 // The finite-volume reference for scalar conservation laws (method "finite_volume").  Reads the
-// scalar case keys of exact/scalar_problem.hpp plus particles.count (the number of cells),
-// finite_volume.limiter ("minmod" default, "mc", "none" for first-order Godunov), time.cfl
-// (default 0.9; 0.45 with "mc", whose slopes need it to stay second order).
+// keys of keys.hpp (the scalar-problem keys, particles.count as the number of cells,
+// finite_volume.limiter, time.cfl); `particula keys finite_volume` prints them.
 // See docs/methods/conservation_law.md.
 #include <memory>
 

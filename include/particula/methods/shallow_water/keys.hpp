@@ -1,0 +1,17 @@
+#pragma once
+// The keys of the shallow_water method and the names of its choices.
+#include "particula/integrators/runge_kutta.hpp"
+#include "particula/io/keys.hpp"
+#include "particula/methods/shallow_water/solver.hpp"
+
+namespace particula::shallow_water {
+
+const io::KeyTable &keys();
+const io::EnumNames<Boundary> &boundary_names();
+const io::EnumNames<NeighbourMode> &neighbour_names();
+/// time.integrator: "rk4", "rk2" (Heun's method).
+const io::EnumNames<integrators::Scheme> &integrator_names();
+/// viscosity.model: "none" (false), "von_neumann_richtmyer" (true).
+const io::EnumNames<bool> &viscosity_names();
+
+} // namespace particula::shallow_water

@@ -1,0 +1,272 @@
+// The SPH key table.  The defaults of the run-time choices are the member initialisers of
+// Settings (settings.hpp), read here; the keys of the initial data have theirs here.
+#include "particula/methods/sph/keys.hpp"
+
+#include <cmath>
+
+#include "particula/kernels/kernels.hpp"
+
+namespace particula::sph {
+
+const io::EnumNames<Scheme> &scheme_names() {
+    static const io::EnumNames<Scheme> names{{Scheme::gradh, "gradh"},
+                                             {Scheme::lecture, "lecture"}};
+    return names;
+}
+
+const io::EnumNames<Eos> &eos_names() {
+    static const io::EnumNames<Eos> names{{Eos::ideal, "ideal"}, {Eos::isothermal, "isothermal"}};
+    return names;
+}
+
+const io::EnumNames<ViscositySwitch> &viscosity_switch_names() {
+    static const io::EnumNames<ViscositySwitch> names{
+        {ViscositySwitch::none, "none"},
+        {ViscositySwitch::morris_monaghan, "morris_monaghan"},
+        {ViscositySwitch::cullen_dehnen, "cullen_dehnen"}};
+    return names;
+}
+
+const io::EnumNames<bool> &conductivity_switch_names() {
+    static const io::EnumNames<bool> names{{false, "none"}, {true, "price_2008"}};
+    return names;
+}
+
+const io::EnumNames<Boundary> &boundary_names() {
+    static const io::EnumNames<Boundary> names{
+        {Boundary::periodic, "periodic"}, {Boundary::wall, "walls"}, {Boundary::open, "open"}};
+    return names;
+}
+
+const io::EnumNames<Lattice> &lattice_names() {
+    static const io::EnumNames<Lattice> names{{Lattice::cubic, "cubic"}, {Lattice::bcc, "bcc"}};
+    return names;
+}
+
+const io::EnumNames<Contrast> &contrast_names() {
+    static const io::EnumNames<Contrast> names{{Contrast::spacing, "spacing"},
+                                               {Contrast::mass, "mass"}};
+    return names;
+}
+
+namespace {
+
+using io::Bounds;
+using io::Key;
+using io::KeyValue;
+using io::KeyValues;
+
+int dimension(const KeyValues &v) { return int(v.integer("domain.dimension")); }
+std::string kind(const KeyValues &v) { return v.string("initial.kind"); }
+
+// In 1D a B-spline with knot spacing h sums to one on a lattice of spacing h, so h = dx leaves
+// no lattice bias in the density of a uniform state (with eta = 1.2 the bias of 0.2% does not
+// shrink with resolution and flattens convergence).
+std::optional<KeyValue> default_eta(const KeyValues &v) {
+    const kernels::KernelKind kernel = kernels::kernel_from_name(v.string("sph.kernel"));
+    const bool bspline =
+        kernel == kernels::KernelKind::cubic || kernel == kernels::KernelKind::quintic;
+    if (dimension(v) == 1 && bspline) return Real(1);
+    return kernels::with_kernel<1>(kernel, [](auto k) { return decltype(k)::default_eta; });
+}
+
+// Default domains: tubes [-0.5, 0.5] x [0, 0.125]^(D-1) (from domain.lo), boxes [-0.5, 0.5]^D,
+// Noh [-1, 1]^D, Gresho and Kelvin-Helmholtz [0, 1]^D.
+std::optional<KeyValue> default_lo(const KeyValues &v) {
+    const std::string k = kind(v);
+    const Real lo = k == "noh" ? -1 : (k == "gresho" || k == "kelvin_helmholtz") ? 0 : -0.5;
+    return std::vector<Real>(std::size_t(dimension(v)), lo);
+}
+
+std::optional<KeyValue> default_hi(const KeyValues &v) {
+    const std::string k = kind(v);
+    const Real hi = k == "noh" ? 1 : (k == "gresho" || k == "kelvin_helmholtz") ? 1 : 0.5;
+    std::vector<Real> out(std::size_t(dimension(v)), hi);
+    if (k == "riemann") {
+        const auto lo = v.reals("domain.lo");
+        for (std::size_t a = 1; a < out.size() && a < lo.size(); ++a) out[a] = lo[a] + 0.125;
+    }
+    return out;
+}
+
+std::vector<Key> settings_keys() {
+    const Settings d;
+    return {
+        Key::choice("sph.scheme", scheme_names(), d.scheme)
+            .doc("equations of motion: grad-h density-energy form, or the lecture's"),
+        Key::string("sph.kernel", "cubic").doc(std::string("kernel: ") +
+                                               std::string(kernels::kernel_names())),
+        Key::real("sph.eta", std::nullopt, Bounds::between(0.8, 3))
+            .default_by(default_eta, "1 in 1D with cubic or quintic, else the kernel's")
+            .doc("h = eta (m/rho)^(1/D)"),
+        Key::real("sph.h_tolerance", d.h_tolerance, Bounds::between(1e-14, 1e-2))
+            .doc("relative Newton step that ends the h-rho solve"),
+        Key::integer("sph.h_max_iterations", d.h_max_iterations, Bounds::between(5, 10000))
+            .doc("iterations of the h-rho solve before it fails"),
+        Key::choice("eos.kind", eos_names(), d.eos).doc("equation of state"),
+        Key::real("eos.gamma", d.gamma, Bounds::above(1)).doc("adiabatic index"),
+        Key::real("eos.sound_speed", d.sound_speed, Bounds::positive())
+            .doc("isothermal sound speed")
+            .used_when("eos.kind", {"isothermal"}),
+        Key::real("sph.viscosity.alpha", d.alpha, Bounds::between(0, 10))
+            .doc("artificial viscosity alpha (alpha_max with a switch)"),
+        Key::real("sph.viscosity.beta", d.beta, Bounds::between(0, 10))
+            .doc("v_sig = c_i + c_j - beta w_ij"),
+        Key::choice("sph.viscosity.switch", viscosity_switch_names(), d.viscosity_switch)
+            .doc("time-dependent alpha: none, Morris & Monaghan (1997), Cullen & Dehnen (2010)"),
+        Key::real("sph.viscosity.alpha_min", d.alpha_min)
+            .bounds_by([](const KeyValues &v) {
+                return Bounds::between(0, v.real("sph.viscosity.alpha"));
+            }, "in [0, sph.viscosity.alpha]")
+            .doc("floor of the switch")
+            .used_unless("sph.viscosity.switch", {"none"}),
+        Key::real("sph.viscosity.decay", d.decay_length, Bounds::between(0.01, 1))
+            .doc("decay: tau = h / (decay c)")
+            .used_unless("sph.viscosity.switch", {"none"}),
+        Key::boolean("sph.viscosity.balsara", std::nullopt)
+            .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
+                return dimension(v) > 1;
+            }, "true in 2D and 3D, false in 1D")
+            .doc("Balsara (1995) shear limiter"),
+        Key::real("sph.conductivity.alpha", d.alpha_u, Bounds::between(0, 10))
+            .doc("artificial conductivity alpha_u (its maximum with the switch)"),
+        Key::choice("sph.conductivity.switch", conductivity_switch_names(),
+                    d.conductivity_switch)
+            .doc("time-dependent alpha_u: none, or Price (2008)"),
+        Key::real("sph.conductivity.beta", d.conductivity_beta, Bounds::between(0, 10))
+            .doc("growth rate beta_u of the switch")
+            .used_when("sph.conductivity.switch", {"price_2008"}),
+        Key::real("sph.cfl", d.cfl, Bounds::between(0.01, 1)).doc("Courant number"),
+        Key::real("sph.force_factor", d.force_factor, Bounds::between(0.01, 1))
+            .doc("C_force of dt < C_force sqrt(h/|a|)"),
+        Key::real("sph.dt_max", d.dt_max, Bounds::positive()).doc("largest step"),
+        Key::integer("sph.sort_every", d.sort_every, Bounds::between(0, 1000000))
+            .doc("re-sort particles by cell every this many steps (0: never)"),
+        Key::real("sph.verlet_skin", d.verlet_skin, Bounds::between(0, 1))
+            .doc("skin of the density loop's Verlet lists, in kernel supports (0: no lists)"),
+    };
+}
+
+/// initial.left.* or initial.right.* of a shock tube.
+std::vector<Key> state_keys(const std::string &side, Real rho, Real p) {
+    const std::string prefix = "initial." + side;
+    return {
+        Key::real(prefix + ".rho", std::nullopt, Bounds::positive())
+            .doc("density " + side + " of initial.x0")
+            .used_when("initial.kind", {"riemann"})
+            .example_value(rho),
+        Key::real(prefix + ".v", 0.0)
+            .doc("velocity " + side + " of initial.x0")
+            .used_when("initial.kind", {"riemann"}),
+        Key::real(prefix + ".p", std::nullopt, Bounds::non_negative())
+            .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
+                if (v.string("eos.kind") == eos_names().name(Eos::ideal)) return std::nullopt;
+                return Real(0);
+            }, "required with eos.kind = ideal, else 0")
+            .doc("pressure " + side + " of initial.x0")
+            .used_when("initial.kind", {"riemann"})
+            .example_value(p),
+    };
+}
+
+std::vector<Key> case_keys() {
+    std::vector<Key> out{
+        Key::choice("initial.kind", {"riemann", "sedov", "noh", "gresho", "kelvin_helmholtz"},
+                    std::nullopt)
+            .doc("initial data (gresho and kelvin_helmholtz: 2D)")
+            .example_value(std::string("riemann")),
+        Key::integer("particles.count", std::nullopt, Bounds::between(2, 1 << 24))
+            .doc("resolution: particles along x in the left state of a tube, per unit length "
+                 "for boxes, per side of the low-density region for kelvin_helmholtz")
+            .example_value(std::int64_t(100)),
+        Key::choice("particles.lattice", lattice_names(), Lattice::cubic)
+            .doc("lattice: cubic, or body-centred"),
+        Key::reals("domain.lo", std::nullopt)
+            .default_by(default_lo, "-0.5 per axis; noh -1, gresho and kelvin_helmholtz 0")
+            .doc("lower corner, one value per axis"),
+        Key::reals("domain.hi", std::nullopt)
+            .default_by(default_hi, "0.5 per axis (riemann: domain.lo + 0.125 across the "
+                                    "tube); noh and gresho and kelvin_helmholtz 1")
+            .doc("upper corner, one value per axis"),
+        Key::choice("domain.boundary", boundary_names(), std::nullopt)
+            .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
+                const std::string k = kind(v);
+                return std::string(k == "riemann" ? "walls" : k == "noh" ? "open" : "periodic");
+            }, "walls for riemann, open for noh, else periodic")
+            .doc("along x for tubes (the other axes periodic), else on every axis"),
+    };
+    for (auto &k : state_keys("left", 1, 1)) out.push_back(std::move(k));
+    for (auto &k : state_keys("right", 0.125, 0.1)) out.push_back(std::move(k));
+    return out;
+}
+
+std::vector<Key> blast_keys() {
+    const std::vector<std::string> blasts{"sedov", "noh"};
+    return {
+        Key::real("initial.x0", std::nullopt)
+            .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
+                return 0.5 * (v.reals("domain.lo")[0] + v.reals("domain.hi")[0]);
+            }, "mid-tube")
+            .bounds_by([](const KeyValues &v) {
+                return Bounds{v.reals("domain.lo")[0], v.reals("domain.hi")[0], true, true};
+            }, "inside the domain along x")
+            .doc("position of the interface")
+            .used_when("initial.kind", {"riemann"}),
+        Key::choice("particles.contrast", contrast_names(), Contrast::spacing)
+            .doc("density contrasts by spacing (equal masses) or by mass (one lattice)")
+            .used_when("initial.kind", {"riemann", "kelvin_helmholtz"}),
+        Key::real("initial.energy", 1.0, Bounds::positive())
+            .doc("blast energy")
+            .used_when("initial.kind", {"sedov"}),
+        Key::real("initial.rho", 1.0, Bounds::positive())
+            .doc("density")
+            .used_when("initial.kind", {"sedov", "noh", "gresho"}),
+        Key::real("initial.p0", 1e-6, Bounds::non_negative())
+            .doc("background pressure")
+            .used_when("initial.kind", blasts),
+        Key::real("initial.p0", 0.0, Bounds::non_negative())
+            .doc("pressure offset of the vortex")
+            .used_when("initial.kind", {"gresho"}),
+        Key::real("initial.speed", 1.0, Bounds::positive())
+            .doc("inflow speed")
+            .used_when("initial.kind", {"noh"}),
+    };
+}
+
+std::vector<Key> kelvin_helmholtz_keys() {
+    const std::vector<std::string> kh{"kelvin_helmholtz"};
+    return {
+        Key::real("initial.rho_inner", 2.0, Bounds::positive())
+            .doc("density of the strip |y - 0.5| < 0.25")
+            .used_when("initial.kind", kh),
+        Key::real("initial.rho_outer", 1.0, Bounds::positive())
+            .doc("density outside the strip")
+            .used_when("initial.kind", kh),
+        Key::real("initial.p", 2.5, Bounds::positive()).doc("pressure").used_when("initial.kind", kh),
+        Key::real("initial.speed", 0.5).doc("vx = +-speed").used_when("initial.kind", kh),
+        Key::real("initial.amplitude", 0.1)
+            .doc("amplitude of the vy seed")
+            .used_when("initial.kind", kh),
+        Key::real("initial.sigma", 0.05 / std::sqrt(2.0), Bounds::positive())
+            .doc("width of the vy seed about the interfaces")
+            .used_when("initial.kind", kh),
+        Key::real("initial.smoothing", 0.0, Bounds::between(0, 0.1))
+            .doc("length L of McNally et al.'s ramps (0: sharp interfaces)")
+            .used_when("initial.kind", kh),
+    };
+}
+
+} // namespace
+
+const io::KeyTable &keys() {
+    static const io::KeyTable table("sph", [] {
+        std::vector<Key> all{Key::integer("domain.dimension", 1, Bounds::between(1, 3))
+                                 .doc("dimension of the run")};
+        for (auto *part : {settings_keys, case_keys, blast_keys, kelvin_helmholtz_keys})
+            for (auto &k : part()) all.push_back(std::move(k));
+        return all;
+    }());
+    return table;
+}
+
+} // namespace particula::sph
