@@ -141,7 +141,7 @@ std::unique_ptr<Simulation> build(io::KeyReader &in) {
             for (std::size_t i = 0; i < ic.x.size(); ++i) {
                 const Vec<D> d = box.separation(ic.x[i], c);
                 const Real r = norm(d);
-                const ExactState st = exact.at(in, 0);
+                const ExactState st = exact.at(r, 0);
                 ic.v[i] = r > 0 ? Vec<D>{{-st.v * d[1] / r, st.v * d[0] / r}} : Vec<D>{};
                 ic.e[i] = internal_energy(s, rho, st.p);
             }

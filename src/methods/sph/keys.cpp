@@ -182,11 +182,11 @@ std::vector<Key> case_keys() {
         Key::choice("particles.lattice", lattice_names(), Lattice::cubic)
             .doc("lattice: cubic, or body-centred"),
         Key::reals("domain.lo", std::nullopt)
-            .default_by(default_lo, "-0.5 per axis; noh -1, gresho and kelvin_helmholtz 0")
+            .default_by(default_lo, "-0.5 per axis (noh -1, gresho and kelvin_helmholtz 0)")
             .doc("lower corner, one value per axis"),
         Key::reals("domain.hi", std::nullopt)
             .default_by(default_hi, "0.5 per axis (riemann: domain.lo + 0.125 across the "
-                                    "tube); noh and gresho and kelvin_helmholtz 1")
+                                    "tube, noh, gresho and kelvin_helmholtz 1)")
             .doc("upper corner, one value per axis"),
         Key::choice("domain.boundary", boundary_names(), std::nullopt)
             .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
