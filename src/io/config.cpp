@@ -453,9 +453,13 @@ void Config::check_all_used() const {
     const std::string &key = unused.front();
     // A declared key that the current choices leave unused: name the choice that enables it.
     std::vector<const Key *> entries;
+    bool used_here = false; // declared and used under these choices, yet nobody read it
     for (const KeyTable *t : m_impl->tables)
-        for (const Key *k : t->entries(key)) entries.push_back(k);
-    if (!entries.empty())
+        for (const Key *k : t->entries(key)) {
+            entries.push_back(k);
+            used_here = used_here || condition_holds(*k, m_impl->values);
+        }
+    if (!entries.empty() && !used_here)
         throw InputError(fmt::format("{}: {} is used only when {}", m_impl->where(key), key,
                                      why_unused(entries, m_impl->values, m_impl->tables)));
     // Name the keys that are read in the same section, to help with typos.

@@ -136,3 +136,21 @@ velocity = "1"
     EXPECT_LT(sim->particle_count(), 40u);
     EXPECT_NEAR(sw.solver().totals().mass + sw.solver().outflow_mass(), m0, 1e-14);
 }
+
+// Defaults that depend on other choices come from the key table: the MLS weight's own alpha,
+// the stencil size of the order, and the dam break's viscosity and gap sizes.
+TEST(ShallowWaterFactory, DefaultsFollowTheChoices) {
+    auto cfg = io::Config::from_string(base + "[initial]\ndepth = \"1 + 0.1*sin(2*pi*x)\"\n",
+                                       "base.toml", {"mls.weight=\"gaussian\"", "mls.order=3"});
+    make_shallow_water(cfg);
+    EXPECT_EQ(cfg.resolved_real("mls.alpha"), 6.25);
+    EXPECT_EQ(cfg.resolved_real("mls.count"), 2 * mls::basis_size(1, 3) + 1);
+    auto dam = io::Config::from_string(
+        "[initial]\nkind = \"dam_break\"\nleft = { depth = 1.0 }\nright = { depth = 0.5 }\n");
+    make_shallow_water(dam);
+    EXPECT_EQ(dam.resolved_real("particles.insert_gap"), 2.5);
+    EXPECT_EQ(dam.resolved_real("particles.merge_gap"), 0.2);
+    EXPECT_EQ(dam.resolved_real("initial.smoothing"), 1.0); // both sides wet
+    EXPECT_NE(dam.resolved_toml().find("model = \"von_neumann_richtmyer\""), std::string::npos)
+        << dam.resolved_toml();
+}

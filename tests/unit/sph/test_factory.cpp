@@ -127,3 +127,26 @@ TEST(SphFactory, KelvinHelmholtzSmoothRampIsInPressureBalance) {
     EXPECT_LT((pmax - pmin) / 2.5, 0.1) << pmin << " " << pmax;
     EXPECT_THROW(make(text, {"initial.smoothing=0.5"}), InputError);
 }
+
+// A key of a choice not taken is refused after the build, naming that choice; under the choice
+// it is read with the bounds its table gives (alpha_min may not exceed alpha).
+TEST(SphFactory, KeysOfAnotherChoiceNameTheChoice) {
+    auto cfg = io::Config::from_string(sod_text, "test.toml", {"sph.viscosity.alpha_min=0.05"});
+    cfg.string("method"); // the driver's keys, read as the driver does
+    cfg.real("time.end");
+    sph::make_sph(cfg);
+    try {
+        cfg.check_all_used();
+        ADD_FAILURE() << "alpha_min without a switch was accepted";
+    } catch (const InputError &e) {
+        EXPECT_NE(std::string(e.what()).find("used only when sph.viscosity.switch is "
+                                             "morris_monaghan or cullen_dehnen (it is none)"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_NO_THROW(make(sod_text, {"sph.viscosity.switch=\"cullen_dehnen\"",
+                                    "sph.viscosity.alpha_min=0.05"}));
+    EXPECT_THROW(make(sod_text, {"sph.viscosity.switch=\"cullen_dehnen\"",
+                                 "sph.viscosity.alpha=0.5", "sph.viscosity.alpha_min=0.6"}),
+                 InputError);
+}

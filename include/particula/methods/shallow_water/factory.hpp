@@ -1,9 +1,6 @@
 #pragma once
-// The shallow-water method's entry point for the driver.  Keys (docs/methods/shallow_water.md):
-// physics.gravity; domain.lo, domain.hi, domain.boundary; particles.count,
-// particles.insert_gap, particles.merge_gap; initial.kind (expression, lake_at_rest,
-// dam_break, simple_wave, thacker) with its keys; bathymetry; mls.*; time.integrator,
-// time.cfl, time.dt; viscosity.*.
+// The shallow-water method's entry point for the driver.  Reads the keys of keys.hpp
+// (`particula keys shallow_water` prints them; docs/methods/shallow_water.md).
 #include <memory>
 
 #include "particula/core/simulation.hpp"

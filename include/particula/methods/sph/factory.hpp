@@ -1,6 +1,6 @@
 #pragma once
-// The SPH method's entry point for the driver: reads a case (domain.dimension, initial.kind,
-// eos.*, sph.*, particles.*) and builds the run.  See docs/methods/sph.md for every key.
+// The SPH method's entry point for the driver: reads a case through the key table of keys.hpp
+// (`particula keys sph` prints it) and builds the run.  See docs/methods/sph.md.
 #include <memory>
 
 #include "particula/core/simulation.hpp"
