@@ -27,31 +27,11 @@ std::string quoted_list(const std::vector<std::string> &names) {
 }
 
 std::string condition_text(const Key &k, const std::vector<const KeyTable *> &tables) {
-    std::string out;
-    for (const Clause &c : k.when) {
-        std::string part;
-        if (c.given) {
-            part = c.key + (c.negate ? " is not given" : " is given");
-        } else {
-            std::vector<std::string> values = c.values;
-            if (c.negate)
-                for (const KeyTable *t : tables)
-                    for (const Key *e : t->entries(c.key))
-                        if (e->type == KeyType::choice) {
-                            values.clear();
-                            for (const auto &name : e->choices)
-                                if (std::find(c.values.begin(), c.values.end(), name) ==
-                                    c.values.end())
-                                    values.push_back(name);
-                        }
-            std::string list;
-            for (std::size_t i = 0; i < values.size(); ++i)
-                list += (i == 0 ? "" : i + 1 == values.size() ? " or " : ", ") + values[i];
-            part = fmt::format("{} is {}", c.key, list);
-        }
-        out += (out.empty() ? "" : " and ") + part;
-    }
-    return out;
+    std::vector<std::string> parts;
+    for (const Clause &c : k.when)
+        parts.push_back(c.given ? c.key + (c.negate ? " is not given" : " is given")
+                                : c.key + " is " + or_list(allowed_values(c, tables)));
+    return fmt::format("{}", fmt::join(parts, " and "));
 }
 
 /// What the trailing comment says: required, computed default, choices, bounds, condition.

@@ -42,14 +42,6 @@ const char *type_word(KeyType t) {
     return "a value";
 }
 
-/// "a, b or c"
-std::string or_list(const std::vector<std::string> &items) {
-    std::string out;
-    for (std::size_t i = 0; i < items.size(); ++i)
-        out += (i == 0 ? "" : i + 1 == items.size() ? " or " : ", ") + items[i];
-    return out;
-}
-
 bool clause_holds(const Clause &c, const KeyValues &values) {
     if (c.given) return values.given(c.key) != c.negate;
     const auto v = values.value(c.key);
@@ -60,7 +52,15 @@ bool clause_holds(const Clause &c, const KeyValues &values) {
     return in != c.negate;
 }
 
-/// The values a clause allows, listed (a negated clause on a choice lists the other choices).
+} // namespace
+
+std::string or_list(const std::vector<std::string> &items) {
+    std::string out;
+    for (std::size_t i = 0; i < items.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == items.size() ? " or " : ", ") + items[i];
+    return out;
+}
+
 std::vector<std::string> allowed_values(const Clause &c,
                                         const std::vector<const KeyTable *> &tables) {
     if (!c.negate) return c.values;
@@ -75,8 +75,6 @@ std::vector<std::string> allowed_values(const Clause &c,
             }
     return {"not " + or_list(c.values)};
 }
-
-} // namespace
 
 Key Key::real(std::string name, std::optional<Real> def, Bounds bounds) {
     Key k = make(std::move(name), KeyType::real, wrap(def));

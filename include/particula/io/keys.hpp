@@ -106,6 +106,12 @@ private:
 /// The driver's keys, common to every case: method, description, time.end, output.*.
 const KeyTable &driver_keys();
 
+/// The values a clause allows (a negated clause on a choice lists the other choices).
+std::vector<std::string> allowed_values(const Clause &c,
+                                        const std::vector<const KeyTable *> &tables);
+/// "a, b or c"
+std::string or_list(const std::vector<std::string> &items);
+
 /// Whether every clause of `key.when` holds for the values read so far.
 bool condition_holds(const Key &key, const KeyValues &values);
 /// "sph.viscosity.switch is morris_monaghan or cullen_dehnen (it is none)": the first clause of
