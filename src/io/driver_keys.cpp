@@ -25,6 +25,7 @@ const KeyTable &driver_keys() {
                 .doc("output times, increasing (time.end is always one); not with output.every"),
             Key::real("output.every", std::nullopt, Bounds::positive())
                 .optional_key("the times of output.times")
+                .example_value(Real(0.05))
                 .doc("an output every this much time; not with output.times"),
             Key::boolean("output.initial", true).doc("write the initial state as output 0"),
             Key::integer("output.diagnostics_every", 0, Bounds::non_negative())

@@ -104,7 +104,7 @@ std::string keys_toml(const KeyTable &table, std::string_view method) {
     std::string out = fmt::format(
         "# Every key of the method {} with its default, what is allowed and what it does.\n"
         "# Keys unused under the choices printed here are commented out; required keys carry an\n"
-        "# example value.  This file runs as it is: particula run FILE.\n",
+        "# example value.  This file runs as it is: particula run FILE.\n\n",
         method);
     for (const auto &section : sections) {
         if (!section.empty()) out += fmt::format("\n[{}]\n", section);

@@ -31,6 +31,7 @@ const io::KeyTable &keys() {
                 .example_value(std::string("1 + 0.5*sin(x)")),
             Key::expression("velocity.dv", {"x"}, std::nullopt)
                 .optional_key("the automatic derivative of velocity.v")
+                .example_value(std::string("0.5*cos(x)"))
                 .doc("v'(x), checked against the automatic derivative of velocity.v"),
             Key::expression("initial.rho", {"x"}, "1").doc("rho0(x)"),
             Key::choice("time.integrator", integrator_names(), d.scheme)
@@ -40,6 +41,7 @@ const io::KeyTable &keys() {
                 .used_unless_given("time.steps"),
             Key::integer("time.steps", std::nullopt, Bounds::at_least(1))
                 .optional_key("the step is time.dt")
+                .example_value(std::int64_t(10))
                 .doc("number of steps to time.end; not with time.dt"),
         });
     return table;

@@ -28,6 +28,7 @@ const io::KeyTable &keys() {
                 .doc("insertion distance in units of h"),
             Key::expression("source.g", {"x", "u"}, std::nullopt)
                 .optional_key("no source: exact events, no time step")
+                .example_value(std::string("-u"))
                 .doc("source g(x, u) of u_t + f(u)_x = g (Sect. 7 of the paper)"),
             Key::real("time.dt", std::nullopt, Bounds::positive())
                 .doc("RK4 step of the characteristics with a source")

@@ -158,6 +158,7 @@ std::vector<Key> stepping_keys() {
             .doc("dt = cfl min spacing / (c + |u| + viscous speed)"),
         Key::real("time.dt", std::nullopt, Bounds::positive())
             .optional_key("the CFL step")
+            .example_value(Real(1e-3))
             .doc("a fixed step instead of the CFL step"),
         Key::choice("viscosity.model", viscosity_names(), std::nullopt)
             .default_by(by_kind<std::string>("dam_break", vnr, "none"),
