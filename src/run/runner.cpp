@@ -29,9 +29,9 @@ PreparedRun prepare(io::Config config) {
     run.t_end = keys.real("time.end");
     run.sim = find_method(run.method).make(cfg);
 
+    std::vector<Real> times;
     if (keys.has("output.times") && keys.has("output.every"))
         cfg.fail("output.every", "give either output.times or output.every, not both");
-    std::vector<Real> times;
     if (keys.has("output.every")) {
         const Real every = keys.real("output.every");
         const auto n = static_cast<std::size_t>(std::floor(run.t_end / every * (1 + 1e-12)));
