@@ -6,9 +6,9 @@
 #include <limits>
 #include <vector>
 
-#include "particula/exact/scalar_problem.hpp"
 #include "particula/io/config.hpp"
 #include "particula/methods/conservation_law/simulation.hpp"
+#include "particula/problems/scalar_problem.hpp"
 
 using particula::Real;
 using namespace particula::conservation_law;
@@ -29,7 +29,7 @@ left = 1
 right = 0
 x0 = 0
 )toml");
-    return particula::exact::read_scalar_problem(cfg);
+    return particula::problems::read_scalar_problem(cfg);
 }
 
 // The norms sum at most 8 Gauss points on each of at most 256 pieces (plus the split ones): the
