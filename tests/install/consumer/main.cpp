@@ -18,8 +18,7 @@ int main() {
     const Real w0 = kernels::with_kernel<3>(kernels::kernel_from_name("cubic"),
                                             [](auto k) { return k.w(0, 1); });
     const bool kernel_ok = w0 == 1 / std::numbers::pi;
-    std::printf("particula %s (%s): p* = %.5f, u* = %.5f, W(0) = %.17g\n",
-                run::version().c_str(), run::git_revision().c_str(), sod.p_star(), sod.u_star(),
-                w0);
+    std::printf("particula %s (%s): p* = %.5f, u* = %.5f, W(0) = %.17g\n", run::version().c_str(),
+                run::git_revision().c_str(), sod.p_star(), sod.u_star(), w0);
     return sod_ok && kernel_ok ? 0 : 1;
 }

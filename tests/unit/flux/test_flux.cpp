@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "particula/flux/flux.hpp"
@@ -82,7 +84,15 @@ TYPED_TEST(FluxType, SelectedByName) {
     const Flux flux = Flux::from_spec(TypeParam::name);
     EXPECT_EQ(flux.name(), TypeParam::name);
     EXPECT_EQ(flux.quadratic(), TypeParam::quadratic);
-    for (Real u : kStates) EXPECT_EQ(flux.jet(u), TypeParam{}.jet(u)) << u;
+    // Equal to round-off: the same formulas, inlined in two places, may contract into fused
+    // multiply-adds differently (the build targets the host CPU).
+    for (Real u : kStates) {
+        const auto a = flux.jet(u), b = TypeParam{}.jet(u);
+        for (std::size_t k = 0; k < a.size(); ++k)
+            EXPECT_NEAR(a[k], b[k], 4 * std::numeric_limits<Real>::epsilon() *
+                                        std::max(Real(1), std::abs(b[k])))
+                << "u = " << u << ", derivative " << k;
+    }
     EXPECT_EQ(Flux::parameter(TypeParam::name).has_value(),
               requires { TypeParam::parameter; });
     EXPECT_EQ(Flux(TypeParam{}).name(), TypeParam::name);

@@ -45,7 +45,8 @@ void check_row(const std::vector<std::string> &row) {
     } else {
         EXPECT_EQ(row[4], "—") << F::name;
     }
-    const auto formula = particula::expr::Expression::parse(docs_test::code(row[1]), {"u"}, constants);
+    const auto formula =
+        particula::expr::Expression::parse(docs_test::code(row[1]), {"u"}, constants);
     for (Real u : {-0.7, 0.1, 0.3, 0.55, 0.8, 1.6}) {
         const auto documented = formula.jet(u);
         const Jet j = flux.jet(u);
@@ -61,8 +62,7 @@ void check_row(const std::vector<std::string> &row) {
 } // namespace
 
 TEST(FluxDocs, TableRowPerFluxOfTheList) {
-    const auto rows =
-        docs_test::table("docs/methods/conservation_law.md", "| name | `f(u)` |");
+    const auto rows = docs_test::table("docs/methods/conservation_law.md", "| name | `f(u)` |");
     ASSERT_EQ(rows.size(), AllFluxes::size) << "docs/methods/conservation_law.md: one row per flux";
     std::size_t i = 0;
     AllFluxes::for_each([&](auto type) { check_row<typename decltype(type)::type>(rows[i++]); });

@@ -52,7 +52,8 @@ TEST(KernelDocs, TableRowPerKernelOfTheList) {
         const Real sigmas[3] = {sigma_of<1>(kind), sigma_of<2>(kind), sigma_of<3>(kind)};
         for (std::size_t d = 0; d < 3; ++d) {
             const auto documented = fraction(row[3 + d]);
-            ASSERT_TRUE(documented) << name << ": '" << row[3 + d] << "' is not a/b, a/pi, a/(b pi)";
+            ASSERT_TRUE(documented)
+                << name << ": '" << row[3 + d] << "' is not a/b, a/pi, a/(b pi)";
             EXPECT_DOUBLE_EQ(*documented, sigmas[d]) << name << " D=" << d + 1;
         }
         EXPECT_EQ(std::stod(row[6]), eta) << name;
