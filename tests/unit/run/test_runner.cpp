@@ -162,3 +162,42 @@ TEST(Convergence, TableHasOrdersFromErrorRatios) {
     EXPECT_NEAR(t.column("rho_L2_order")[1], 4.0, 1e-12);
     EXPECT_EQ(t.column("count")[2], 40);
 }
+
+// The recipe "add an output writer" of docs/architecture.md, followed once: a writer of its own
+// format (a text file per snapshot with the time and the particle count) and one entry in the
+// run's writers; the driver hands it every snapshot and calls finish() once.
+namespace {
+
+class CountWriter final : public io::SnapshotWriter {
+public:
+    explicit CountWriter(fs::path dir) : m_dir(std::move(dir)) {}
+    void write(std::size_t index, const Snapshot &s) override {
+        std::ofstream(m_dir / (io::snapshot_stem(index) + ".count"))
+            << s.time << ' ' << s.size() << '\n';
+        ++m_written;
+    }
+    void finish() override { std::ofstream(m_dir / "count_finished") << m_written << '\n'; }
+
+private:
+    fs::path m_dir;
+    std::size_t m_written = 0;
+};
+
+} // namespace
+
+TEST(Runner, AWriterAddedToTheRunGetsEverySnapshot) {
+    auto run = make_run("x = 1\n", 0.03);
+    run.writers.push_back([](const fs::path &dir, const io::SnapshotInfo &) {
+        return std::unique_ptr<io::SnapshotWriter>(std::make_unique<CountWriter>(dir));
+    });
+    const fs::path dir = fresh_dir("particula_runner_writer");
+    run::RunOptions opt;
+    opt.output_dir = dir;
+    opt.progress = false;
+    run::execute(run, opt);
+    EXPECT_EQ(read(dir / "snapshot_0002.count"), "0.5 4\n");
+    EXPECT_EQ(read(dir / "snapshot_0003.count"), "1 4\n");
+    EXPECT_EQ(read(dir / "count_finished"), "4\n");
+    EXPECT_TRUE(fs::exists(dir / "snapshot_0003.h5")); // the other writers still run
+    fs::remove_all(dir);
+}
