@@ -1,5 +1,6 @@
 # tests/<label>/<module>/: every directory with a CMakeLists.txt holds one module's tests,
 # labelled unit, verification or slow for ctest -L.
+particula_add_test_pch()
 foreach(label unit verification slow)
   file(GLOB dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/${label}/*")
   foreach(d ${dirs})
