@@ -10,16 +10,16 @@ namespace particula::problems {
 
 namespace {
 
+using exact::ScalarBoundary;
 using io::Bounds;
 using io::Key;
 using io::KeyValue;
 using io::KeyValues;
-using exact::ScalarBoundary;
 
 const io::EnumNames<ScalarBoundary> &boundary_names() {
     static const io::EnumNames<ScalarBoundary> names{{ScalarBoundary::open, "open"},
-                                                      {ScalarBoundary::outflow, "outflow"},
-                                                      {ScalarBoundary::inflow, "inflow"}};
+                                                     {ScalarBoundary::outflow, "outflow"},
+                                                     {ScalarBoundary::inflow, "inflow"}};
     return names;
 }
 
@@ -31,66 +31,83 @@ Bounds inside_domain(const KeyValues &v) {
     return Bounds{v.real("domain.xmin"), v.real("domain.xmax"), true, true};
 }
 
+/// equation.flux, then one key equation.<parameter> for every built-in flux with a parameter
+/// (from flux::AllFluxes, so that a new flux brings its key).
+std::vector<Key> equation_keys() {
+    std::string names;
+    for (const auto &n : flux::Flux::names()) names += (names.empty() ? "" : ", ") + n;
+    std::vector<Key> keys{
+        Key::string("equation.flux", "burgers")
+            .doc("f(u): " + names + " (docs/methods/conservation_law.md), or an expression in u")};
+    flux::AllFluxes::for_each([&](auto type) {
+        using F = typename decltype(type)::type;
+        if constexpr (requires { F::parameter; })
+            keys.push_back(
+                Key::real("equation." + std::string(F::parameter), F::default_parameter,
+                          Bounds::positive())
+                    .doc(std::string(F::name) + " flux parameter " + std::string(F::parameter))
+                    .used_when("equation.flux", {std::string(F::name)}));
+    });
+    return keys;
+}
+
 } // namespace
 
 const io::KeyTable &scalar_problem_keys() {
-    static const io::KeyTable table(
-        "scalar_problem",
-        {
-            Key::string("equation.flux", "burgers")
-                .doc("f(u): burgers (u^2/2), traffic (u(1-u)), quartic (u^4/4), buckley_leverett "
-                     "(u^2/(u^2+a(1-u)^2)), or an expression in u"),
-            Key::real("equation.a", 0.5, Bounds::positive())
-                .doc("Buckley-Leverett parameter a")
-                .used_when("equation.flux", {"buckley_leverett"}),
-            Key::real("domain.xmin", std::nullopt).doc("left end").example_value(Real(0)),
-            Key::real("domain.xmax", std::nullopt)
-                .doc("right end, > domain.xmin")
-                .example_value(Real(1)),
-            Key::boolean("domain.periodic", false).doc("periodic boundaries"),
-            Key::choice("domain.left", boundary_names(), ScalarBoundary::open)
-                .doc("left boundary: open (entering characteristics carry the initial value), "
-                     "outflow or inflow")
-                .used_when("domain.periodic", {"false"}),
-            Key::choice("domain.right", boundary_names(), ScalarBoundary::open)
-                .doc("right boundary, as domain.left")
-                .used_when("domain.periodic", {"false"}),
-            Key::real("domain.left_value", std::nullopt)
-                .default_from_data("the initial data at domain.xmin")
-                .doc("inflow value at the left end")
-                .used_when("domain.periodic", {"false"})
-                .used_when("domain.left", {"inflow"}),
-            Key::real("domain.right_value", std::nullopt)
-                .default_from_data("the initial data at domain.xmax")
-                .doc("inflow value at the right end")
-                .used_when("domain.periodic", {"false"})
-                .used_when("domain.right", {"inflow"}),
-            Key::choice("initial.kind", {"expression", "riemann"}, "expression")
-                .doc("initial data: an expression u0(x), or a Riemann problem"),
-            Key::expression("initial.u", {"x"}, std::nullopt)
-                .doc("u0(x)")
-                .used_when("initial.kind", {"expression"})
-                .example_value(std::string("exp(-50*(x - 0.4)^2)")),
-            Key::reals("initial.jumps", std::vector<Real>{})
-                .doc("the discontinuities of initial.u, inside the domain")
-                .used_when("initial.kind", {"expression"}),
-            Key::real("initial.left", std::nullopt)
-                .doc("u left of initial.x0")
-                .used_when("initial.kind", {"riemann"})
-                .example_value(Real(1)),
-            Key::real("initial.right", std::nullopt)
-                .doc("u right of initial.x0")
-                .used_when("initial.kind", {"riemann"})
-                .example_value(Real(0)),
-            Key::real("initial.x0", std::nullopt)
-                .default_by(mid_domain, "mid-domain")
-                .bounds_by(inside_domain, "inside (domain.xmin, domain.xmax)")
-                .doc("position of the jump")
-                .used_when("initial.kind", {"riemann"}),
-            Key::choice("exact.kind", {"auto", "riemann", "lax_oleinik", "none"}, "auto")
-                .doc("exact solution compared with: auto picks riemann or lax_oleinik where "
-                     "they apply"),
-        });
+    static const io::KeyTable table("scalar_problem", [] {
+        std::vector<Key> keys = equation_keys();
+        for (auto &k : std::vector<Key>{
+                 Key::real("domain.xmin", std::nullopt).doc("left end").example_value(Real(0)),
+                 Key::real("domain.xmax", std::nullopt)
+                     .doc("right end, > domain.xmin")
+                     .example_value(Real(1)),
+                 Key::boolean("domain.periodic", false).doc("periodic boundaries"),
+                 Key::choice("domain.left", boundary_names(), ScalarBoundary::open)
+                     .doc("left boundary: open (entering characteristics carry the initial value), "
+                          "outflow or inflow")
+                     .used_when("domain.periodic", {"false"}),
+                 Key::choice("domain.right", boundary_names(), ScalarBoundary::open)
+                     .doc("right boundary, as domain.left")
+                     .used_when("domain.periodic", {"false"}),
+                 Key::real("domain.left_value", std::nullopt)
+                     .default_from_data("the initial data at domain.xmin")
+                     .doc("inflow value at the left end")
+                     .used_when("domain.periodic", {"false"})
+                     .used_when("domain.left", {"inflow"}),
+                 Key::real("domain.right_value", std::nullopt)
+                     .default_from_data("the initial data at domain.xmax")
+                     .doc("inflow value at the right end")
+                     .used_when("domain.periodic", {"false"})
+                     .used_when("domain.right", {"inflow"}),
+                 Key::choice("initial.kind", {"expression", "riemann"}, "expression")
+                     .doc("initial data: an expression u0(x), or a Riemann problem"),
+                 Key::expression("initial.u", {"x"}, std::nullopt)
+                     .doc("u0(x)")
+                     .used_when("initial.kind", {"expression"})
+                     .example_value(std::string("exp(-50*(x - 0.4)^2)")),
+                 Key::reals("initial.jumps", std::vector<Real>{})
+                     .doc("the discontinuities of initial.u, inside the domain")
+                     .used_when("initial.kind", {"expression"}),
+                 Key::real("initial.left", std::nullopt)
+                     .doc("u left of initial.x0")
+                     .used_when("initial.kind", {"riemann"})
+                     .example_value(Real(1)),
+                 Key::real("initial.right", std::nullopt)
+                     .doc("u right of initial.x0")
+                     .used_when("initial.kind", {"riemann"})
+                     .example_value(Real(0)),
+                 Key::real("initial.x0", std::nullopt)
+                     .default_by(mid_domain, "mid-domain")
+                     .bounds_by(inside_domain, "inside (domain.xmin, domain.xmax)")
+                     .doc("position of the jump")
+                     .used_when("initial.kind", {"riemann"}),
+                 Key::choice("exact.kind", {"auto", "riemann", "lax_oleinik", "none"}, "auto")
+                     .doc("exact solution compared with: auto picks riemann or lax_oleinik where "
+                          "they apply"),
+             })
+            keys.push_back(std::move(k));
+        return keys;
+    }());
     return table;
 }
 
@@ -101,7 +118,11 @@ using exact::ScalarProblem;
 void read_equation_and_domain(io::KeyReader &r, ScalarProblem &p) {
     const std::string spec = r.string("equation.flux");
     try {
-        p.flux = flux::Flux::from_spec(spec, r.real("equation.a"));
+        const auto parameter = flux::Flux::parameter(spec);
+        p.flux =
+            parameter
+                ? flux::Flux::from_spec(spec, r.real("equation." + std::string(parameter->name)))
+                : flux::Flux::from_spec(spec);
     } catch (const InputError &e) {
         r.fail("equation.flux", e.what());
     }
