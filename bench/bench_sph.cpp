@@ -7,9 +7,9 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include "engine/solver.hpp"
 #include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/initial.hpp"
-#include "engine/solver.hpp"
 #include "particula/neighbours/cell_list.hpp"
 
 using namespace particula;

@@ -126,7 +126,7 @@ struct Config::Impl {
     Value resolved = Value(toml::table{});
     std::set<std::string> used;
     std::map<std::string, std::string> overrides; ///< key -> the --set text that gave it
-    std::vector<const KeyTable *> tables;          ///< declared keys
+    std::vector<const KeyTable *> tables;         ///< declared keys
     Resolved values;
 
     Impl() { values.impl = this; }

@@ -16,12 +16,16 @@ const KeyTable &driver_keys() {
                 .doc("end time of the run")
                 .example_value(Real(0.1)),
             Key::reals("output.times", std::nullopt)
-                .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
-                    return std::vector<Real>{v.real("time.end")};
-                }, "[time.end]")
-                .bounds_by([](const KeyValues &v) {
-                    return Bounds{0, v.real("time.end"), true, false};
-                }, "in (0, time.end]")
+                .default_by(
+                    [](const KeyValues &v) -> std::optional<KeyValue> {
+                        return std::vector<Real>{v.real("time.end")};
+                    },
+                    "[time.end]")
+                .bounds_by(
+                    [](const KeyValues &v) {
+                        return Bounds{0, v.real("time.end"), true, false};
+                    },
+                    "in (0, time.end]")
                 .doc("output times, increasing (time.end is always one); not with output.every"),
             Key::real("output.every", std::nullopt, Bounds::positive())
                 .optional_key("the times of output.times")
@@ -31,14 +35,14 @@ const KeyTable &driver_keys() {
             Key::integer("output.diagnostics_every", 0, Bounds::non_negative())
                 .doc("a diagnostics row every this many steps (0: at outputs only)"),
             Key::boolean("output.csv", std::nullopt)
-                .default_by([dimension](const KeyValues &v) -> std::optional<KeyValue> {
-                    return dimension(v) == 1;
-                }, "true in 1D, false in 2D and 3D")
+                .default_by([dimension](const KeyValues &v)
+                                -> std::optional<KeyValue> { return dimension(v) == 1; },
+                            "true in 1D, false in 2D and 3D")
                 .doc("write snapshot_NNNN.csv"),
             Key::boolean("output.vtk", std::nullopt)
-                .default_by([dimension](const KeyValues &v) -> std::optional<KeyValue> {
-                    return dimension(v) > 1;
-                }, "false in 1D, true in 2D and 3D")
+                .default_by([dimension](const KeyValues &v)
+                                -> std::optional<KeyValue> { return dimension(v) > 1; },
+                            "false in 1D, true in 2D and 3D")
                 .doc("write snapshot_NNNN.vtu and snapshots.pvd"),
         });
     return table;

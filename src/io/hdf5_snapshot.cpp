@@ -171,7 +171,8 @@ void write_header(hid_t h5, const Snapshot &s, const SnapshotInfo &info, const s
 }
 
 /// The groups SWIFT's readers expect beside Header and PartType0, and the program's identity.
-void write_metadata(hid_t h5, const Snapshot &s, const SnapshotInfo &info, const std::string &file) {
+void write_metadata(hid_t h5, const Snapshot &s, const SnapshotInfo &info,
+                    const std::string &file) {
     {
         Handle code = group(h5, "Code", file);
         attr_string(code, "Program", "particula", file);
@@ -221,8 +222,7 @@ void write_particles(hid_t h5, const Snapshot &s, const std::string &file) {
     std::vector<std::array<Real, 3>> shifted(s.coordinates);
     for (auto &c : shifted)
         for (std::size_t a = 0; a < 3; ++a) c[a] -= s.box_lo[a];
-    dataset(part, fields::coordinates, shifted.empty() ? nullptr : shifted[0].data(), n, 3,
-            file);
+    dataset(part, fields::coordinates, shifted.empty() ? nullptr : shifted[0].data(), n, 3, file);
     if (!s.velocities.empty())
         dataset(part, fields::velocities, s.velocities[0].data(), n, 3, file);
     dataset(part, fields::particle_ids, s.ids.data(), n, 1, file);
@@ -280,7 +280,8 @@ Snapshot read_header(hid_t h5, const std::string &file) {
         std::copy(lo.begin(), lo.end(), s.box_lo.begin());
     }
     if (H5Aexists(header, "Step") > 0)
-        s.step = static_cast<std::size_t>(read_attr_array<std::int64_t>(header, "Step", file).at(0));
+        s.step =
+            static_cast<std::size_t>(read_attr_array<std::int64_t>(header, "Step", file).at(0));
     return s;
 }
 
@@ -306,8 +307,8 @@ std::vector<std::string> dataset_names(hid_t group, const std::string &file) {
         check(H5Lget_info_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, &link, H5P_DEFAULT),
               file + ": /PartType0 link");
         if (link.type != H5L_TYPE_HARD) continue;
-        const ssize_t length = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i,
-                                                  nullptr, 0, H5P_DEFAULT);
+        const ssize_t length =
+            H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
         if (length < 0) throw IoError(file + ": /PartType0 link name");
         std::vector<char> name(static_cast<std::size_t>(length) + 1, '\0');
         H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(),

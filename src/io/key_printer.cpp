@@ -88,16 +88,15 @@ std::string keys_toml(const KeyTable &table, std::string_view method) {
             sections.push_back(section);
         const bool active = !k->optional && condition_holds(*k, printed);
         const auto value = printed_value(*k, printed);
-        const bool required = !k->optional && !k->default_value && !k->default_from &&
-                              k->name != "method";
+        const bool required =
+            !k->optional && !k->default_value && !k->default_from && k->name != "method";
         if (active && !value)
             throw std::logic_error(fmt::format("key {} is required but has no example", k->name));
         std::string text = fmt::format("# {}\n", k->description);
         const std::string assignment =
             fmt::format("{}{} = {}", active ? "" : "# ", leaf, value ? to_toml(*value) : "...");
         const std::string more = details(*k, required, tables);
-        text += more.empty() ? assignment + "\n"
-                             : fmt::format("{:<32} # {}\n", assignment, more);
+        text += more.empty() ? assignment + "\n" : fmt::format("{:<32} # {}\n", assignment, more);
         if (active) printed.values[k->name] = *value;
         lines.push_back({section, std::move(text)});
     }

@@ -41,8 +41,7 @@ std::string to_toml(const KeyValue &value) {
         std::string operator()(const std::string &s) const { return quoted(s); }
         std::string operator()(const std::vector<Real> &v) const {
             std::string out = "[";
-            for (std::size_t i = 0; i < v.size(); ++i)
-                out += (i ? ", " : "") + real_text(v[i]);
+            for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + real_text(v[i]);
             return out + "]";
         }
     };

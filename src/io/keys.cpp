@@ -236,8 +236,8 @@ KeyReader::Found KeyReader::entry(std::string_view key, KeyType type) const {
     auto entries = m_table.entries(key);
     if (entries.empty()) entries = driver_keys().entries(key);
     if (entries.empty())
-        throw std::logic_error(fmt::format("key '{}' is not in the key table {}", key,
-                                           m_table.name()));
+        throw std::logic_error(
+            fmt::format("key '{}' is not in the key table {}", key, m_table.name()));
     if (entries.front()->type != type &&
         !(type == KeyType::string && entries.front()->type == KeyType::choice))
         throw std::logic_error(fmt::format("key '{}' is {} in the key table {}", key,
@@ -246,16 +246,15 @@ KeyReader::Found KeyReader::entry(std::string_view key, KeyType type) const {
         if (condition_holds(*k, m_cfg.values())) return {k, true};
     if (entries.size() > 1)
         throw std::logic_error(fmt::format("key '{}' read while none of its entries is used: {}",
-                                           key, why_unused(entries, m_cfg.values(),
-                                                           m_cfg.declared())));
+                                           key,
+                                           why_unused(entries, m_cfg.values(), m_cfg.declared())));
     return {entries.front(), false};
 }
 
 KeyValue KeyReader::unused_default(const Key &k) const {
     if (auto d = default_of(k)) return *d;
     throw std::logic_error(fmt::format("key '{}' has no default and is read while unused: {}",
-                                       k.name, why_unused({&k}, m_cfg.values(),
-                                                          m_cfg.declared())));
+                                       k.name, why_unused({&k}, m_cfg.values(), m_cfg.declared())));
 }
 
 std::optional<KeyValue> KeyReader::default_of(const Key &k) const {
@@ -338,7 +337,8 @@ std::vector<Real> KeyReader::reals(std::string_view key) {
 
 expr::Expression KeyReader::expression(std::string_view key) {
     const auto [k, used] = entry(key, KeyType::expression);
-    if (!used) return expr::Expression::parse(std::get<std::string>(unused_default(*k)), k->variables);
+    if (!used)
+        return expr::Expression::parse(std::get<std::string>(unused_default(*k)), k->variables);
     return m_cfg.expression(key, k->variables, as<std::string>(default_of(*k)));
 }
 

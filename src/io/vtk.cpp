@@ -32,16 +32,15 @@ void write_snapshot_vtu(const std::filesystem::path &file, const Snapshot &s) {
     const std::size_t n = s.size();
     std::vector<Block> point_data;
     std::string appended;
-    auto add = [&](std::string &xml, const std::string &type, std::string_view name,
-                   int components, std::string bytes) {
+    auto add = [&](std::string &xml, const std::string &type, std::string_view name, int components,
+                   std::string bytes) {
         xml += fmt::format("<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" "
                            "format=\"appended\" offset=\"{}\"/>\n",
                            type, name, components, appended.size());
         appended += bytes;
     };
     std::string pd = "<PointData>\n";
-    for (const auto &f : s.fields)
-        add(pd, "Float64", f.vtk_name, 1, raw(f.values.data(), n));
+    for (const auto &f : s.fields) add(pd, "Float64", f.vtk_name, 1, raw(f.values.data(), n));
     if (!s.velocities.empty())
         add(pd, "Float64", fields::velocities.vtk_name, 3, raw(s.velocities[0].data(), 3 * n));
     std::vector<std::int64_t> ids(s.ids.begin(), s.ids.end());

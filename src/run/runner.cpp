@@ -11,8 +11,8 @@
 
 #include "particula/io/csv.hpp"
 #include "particula/io/hdf5_snapshot.hpp"
-#include "particula/io/vtk.hpp"
 #include "particula/io/keys.hpp"
+#include "particula/io/vtk.hpp"
 #include "particula/run/progress.hpp"
 #include "particula/run/registry.hpp"
 #include "particula/run/run_directory.hpp"

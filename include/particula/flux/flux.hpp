@@ -138,8 +138,7 @@ public:
     Flux() : Flux(Burgers{}) {}
     /// A built-in flux: any type of AllFluxes.
     template <class F>
-        requires(AllFluxes::contains<F>)
-    Flux(F flux)
+    requires(AllFluxes::contains<F>) Flux(F flux)
         : m_value(std::move(flux)), m_name(F::name), m_quadratic(F::quadratic) {}
     static Flux burgers() { return Burgers{}; }
     static Flux traffic() { return Traffic{}; }

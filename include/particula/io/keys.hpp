@@ -39,7 +39,7 @@ struct Key {
     /// A default found from keys read before (empty result: required); `default_text` says how.
     std::function<std::optional<KeyValue>(const KeyValues &)> default_from;
     std::string default_text;
-    bool optional = false; ///< no default: leaving the key out means `default_text`
+    bool optional = false;     ///< no default: leaving the key out means `default_text`
     bool data_default = false; ///< the reader computes the default from data (`default_text`)
     Bounds bounds;
     std::function<Bounds(const KeyValues &)> bounds_from; ///< bounds found from keys read before
@@ -47,7 +47,7 @@ struct Key {
     std::vector<std::string> choices;   ///< KeyType::choice
     std::vector<std::string> variables; ///< KeyType::expression
     std::string description;
-    std::vector<Clause> when; ///< every clause must hold for the key to be used
+    std::vector<Clause> when;        ///< every clause must hold for the key to be used
     std::optional<KeyValue> example; ///< required keys: the value `particula keys` prints
 
     static Key real(std::string name, std::optional<Real> def, Bounds bounds = {});
@@ -74,8 +74,7 @@ struct Key {
     /// Used only when `key` is given, or only when it is not.
     Key &used_when_given(std::string key);
     Key &used_unless_given(std::string key);
-    Key &default_by(std::function<std::optional<KeyValue>(const KeyValues &)> f,
-                    std::string text);
+    Key &default_by(std::function<std::optional<KeyValue>(const KeyValues &)> f, std::string text);
     Key &bounds_by(std::function<Bounds(const KeyValues &)> f, std::string text);
     /// The default comes from the data the reader has built (the initial data at a boundary),
     /// given to KeyReader::real(key, value); `text` says what it is.

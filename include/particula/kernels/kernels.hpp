@@ -52,7 +52,6 @@ struct KernelBase {
     }
 };
 
-
 /// f(K<D>{}) for the kernel at `index` in the list K, Rest...
 template <int D, template <int> class K, template <int> class... Rest, class F>
 decltype(auto) visit_kernel(std::size_t index, F &&f) {

@@ -21,8 +21,7 @@ const io::KeyTable &keys() {
             Key::real("domain.xmax", std::nullopt)
                 .doc("right end, > domain.xmin; constant expressions such as \"2*pi\" allowed")
                 .example_value(std::string("2*pi")),
-            Key::boolean("domain.periodic", d.domain.periodic)
-                .doc("periodic wrap of [xmin, xmax)"),
+            Key::boolean("domain.periodic", d.domain.periodic).doc("periodic wrap of [xmin, xmax)"),
             Key::integer("particles.count", std::nullopt, Bounds::at_least(2))
                 .doc("particles, at the cell centres")
                 .example_value(std::int64_t(100)),

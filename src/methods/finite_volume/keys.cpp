@@ -17,8 +17,7 @@ const io::KeyTable &keys() {
     // limiter (slopes up to twice the differences) cfl = 0.9 clips smooth slopes and the scheme
     // drops to first order, so its default is 0.45; minmod keeps order 2 at 0.9 (measured).
     auto cfl = [](const io::KeyValues &v) -> std::optional<io::KeyValue> {
-        return v.string("finite_volume.limiter") == limiter_names().name(Limiter::mc) ? 0.45
-                                                                                       : 0.9;
+        return v.string("finite_volume.limiter") == limiter_names().name(Limiter::mc) ? 0.45 : 0.9;
     };
     static const io::KeyTable table(
         "finite_volume",

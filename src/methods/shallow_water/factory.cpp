@@ -18,8 +18,7 @@ namespace {
 void read_mls(io::KeyReader &r, Options &o, Real spacing) {
     o.fit.order = int(r.integer("mls.order"));
     o.fit.weight.kind = mls::weight_kind_from_name(r.choice("mls.weight"));
-    if (o.fit.weight.kind != mls::WeightKind::wendland_c2)
-        o.fit.weight.alpha = r.real("mls.alpha");
+    if (o.fit.weight.kind != mls::WeightKind::wendland_c2) o.fit.weight.alpha = r.real("mls.alpha");
     if (o.fit.weight.kind == mls::WeightKind::inverse_power)
         o.fit.weight.epsilon = r.real("mls.epsilon");
     o.fit.max_condition = r.real("mls.max_condition");

@@ -15,8 +15,8 @@ const io::EnumNames<NeighbourMode> &neighbour_names() {
 }
 
 const io::EnumNames<integrators::Scheme> &integrator_names() {
-    static const io::EnumNames<integrators::Scheme> names{
-        {integrators::Scheme::rk4, "rk4"}, {integrators::Scheme::rk2_heun, "rk2"}};
+    static const io::EnumNames<integrators::Scheme> names{{integrators::Scheme::rk4, "rk4"},
+                                                          {integrators::Scheme::rk2_heun, "rk2"}};
     return names;
 }
 
@@ -72,22 +72,28 @@ std::vector<Key> initial_keys() {
             .doc("velocity right of the dam")
             .used_when("initial.kind", {"dam_break"}),
         Key::real("initial.x0", std::nullopt)
-            .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
-                return 0.5 * (v.real("domain.lo") + v.real("domain.hi"));
-            }, "mid-domain")
-            .bounds_by([](const KeyValues &v) {
-                return Bounds{v.real("domain.lo"), v.real("domain.hi"), true, true};
-            }, "inside (domain.lo, domain.hi)")
+            .default_by(
+                [](const KeyValues &v) -> std::optional<KeyValue> {
+                    return 0.5 * (v.real("domain.lo") + v.real("domain.hi"));
+                },
+                "mid-domain")
+            .bounds_by(
+                [](const KeyValues &v) {
+                    return Bounds{v.real("domain.lo"), v.real("domain.hi"), true, true};
+                },
+                "inside (domain.lo, domain.hi)")
             .doc("position of the dam")
             .used_when("initial.kind", {"dam_break"}),
         // The particle depth is a label carried along (h' = -h u_x): a jump between two
         // particles never heals, so a wet-wet step is spread over a few spacings.
         Key::real("initial.smoothing", std::nullopt, Bounds::non_negative())
-            .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
-                return v.real("initial.left.depth") > 0 && v.real("initial.right.depth") > 0
-                           ? 1.0
-                           : 0.0;
-            }, "1 with both sides wet, else 0")
+            .default_by(
+                [](const KeyValues &v) -> std::optional<KeyValue> {
+                    return v.real("initial.left.depth") > 0 && v.real("initial.right.depth") > 0
+                               ? 1.0
+                               : 0.0;
+                },
+                "1 with both sides wet, else 0")
             .doc("width of the tanh step, in initial spacings (0: sharp)")
             .used_when("initial.kind", {"dam_break"}),
         Key::real("initial.reference_depth", 1.0, Bounds::positive())
@@ -124,19 +130,17 @@ std::vector<Key> mls_keys() {
         Key::real("mls.alpha", mls::Weight::gaussian().alpha, Bounds::between(0, 100))
             .doc("1/sigma^2 of the Gaussian")
             .used_when("mls.weight", {"gaussian"}),
-        Key::real("mls.epsilon", mls::Weight::inverse_power().epsilon,
-                  Bounds::between(1e-6, 10))
+        Key::real("mls.epsilon", mls::Weight::inverse_power().epsilon, Bounds::between(1e-6, 10))
             .doc("regularisation of the inverse power at the centre")
             .used_when("mls.weight", {"inverse_power"}),
         Key::real("mls.max_condition", d.fit.max_condition, Bounds::between(10, 1e14))
             .doc("largest condition number of a fit"),
         Key::integer("mls.count", std::nullopt)
-            .default_by([basis](const KeyValues &v) -> std::optional<KeyValue> {
-                return std::int64_t(2 * basis(v) + 1);
-            }, "twice the basis size plus one")
-            .bounds_by([basis](const KeyValues &v) {
-                return Bounds::between(basis(v) + 1, 64);
-            }, "in [basis size + 1, 64]")
+            .default_by([basis](const KeyValues &v)
+                            -> std::optional<KeyValue> { return std::int64_t(2 * basis(v) + 1); },
+                        "twice the basis size plus one")
+            .bounds_by([basis](const KeyValues &v) { return Bounds::between(basis(v) + 1, 64); },
+                       "in [basis size + 1, 64]")
             .doc("neighbours of a fit, the particle itself included"),
         Key::real("mls.radius_factor", d.radius_factor, Bounds::between(1.01, 10))
             .doc("support radius over the distance of the farthest neighbour"),
@@ -152,8 +156,7 @@ std::vector<Key> stepping_keys() {
     const Options d;
     const char *vnr = "von_neumann_richtmyer";
     return {
-        Key::choice("time.integrator", integrator_names(), d.scheme)
-            .doc("rk4, or rk2 (Heun)"),
+        Key::choice("time.integrator", integrator_names(), d.scheme).doc("rk4, or rk2 (Heun)"),
         Key::real("time.cfl", d.cfl, Bounds{0, 2, true, false})
             .doc("dt = cfl min spacing / (c + |u| + viscous speed)"),
         Key::real("time.dt", std::nullopt, Bounds::positive())
@@ -185,33 +188,35 @@ std::vector<Key> stepping_keys() {
 
 const io::KeyTable &keys() {
     static const io::KeyTable table("shallow_water", [] {
-    const Options d;
-    std::vector<Key> all{
-        Key::real("physics.gravity", d.gravity, Bounds::positive()).doc("g"),
-        Key::choice("initial.kind",
-                    {"expression", "lake_at_rest", "dam_break", "simple_wave", "thacker"},
-                    "expression")
-            .doc("initial data"),
-        Key::real("domain.lo", std::nullopt)
-            .default_by(by_kind("thacker", -2.0, d.lo), "-2 for thacker, else 0")
-            .doc("left end"),
-        Key::real("domain.hi", std::nullopt)
-            .default_by(by_kind("thacker", 2.0, d.hi), "2 for thacker, else 1")
-            .doc("right end, > domain.lo"),
-        Key::choice("domain.boundary", boundary_names(), std::nullopt)
-            .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
-                const std::string kind = v.string("initial.kind");
-                return std::string(kind == "simple_wave" ? "periodic"
-                                   : kind == "thacker"   ? "open"
-                                                         : "wall");
-            }, "periodic for simple_wave, open for thacker, else wall")
-            .doc("periodic, reflecting walls, or open (particles that leave are removed)"),
-        Key::integer("particles.count", 200, Bounds::between(8, 1e8))
-            .doc("particles over the wet region"),
-    };
-    for (auto *part : {initial_keys, mls_keys, stepping_keys})
-        for (auto &k : part()) all.push_back(std::move(k));
-    return all;
+        const Options d;
+        std::vector<Key> all{
+            Key::real("physics.gravity", d.gravity, Bounds::positive()).doc("g"),
+            Key::choice("initial.kind",
+                        {"expression", "lake_at_rest", "dam_break", "simple_wave", "thacker"},
+                        "expression")
+                .doc("initial data"),
+            Key::real("domain.lo", std::nullopt)
+                .default_by(by_kind("thacker", -2.0, d.lo), "-2 for thacker, else 0")
+                .doc("left end"),
+            Key::real("domain.hi", std::nullopt)
+                .default_by(by_kind("thacker", 2.0, d.hi), "2 for thacker, else 1")
+                .doc("right end, > domain.lo"),
+            Key::choice("domain.boundary", boundary_names(), std::nullopt)
+                .default_by(
+                    [](const KeyValues &v) -> std::optional<KeyValue> {
+                        const std::string kind = v.string("initial.kind");
+                        return std::string(kind == "simple_wave" ? "periodic"
+                                           : kind == "thacker"   ? "open"
+                                                                 : "wall");
+                    },
+                    "periodic for simple_wave, open for thacker, else wall")
+                .doc("periodic, reflecting walls, or open (particles that leave are removed)"),
+            Key::integer("particles.count", 200, Bounds::between(8, 1e8))
+                .doc("particles over the wet region"),
+        };
+        for (auto *part : {initial_keys, mls_keys, stepping_keys})
+            for (auto &k : part()) all.push_back(std::move(k));
+        return all;
     }());
     return table;
 }

@@ -130,8 +130,8 @@ InitialData<D> set_up_sedov(io::KeyReader &in, const Geometry<D> &g, const Setti
     const Real rho = in.real("initial.rho");
     const Real p0 = in.real("initial.p0");
     if (s.eos != Eos::ideal) in.fail("eos.kind", "the Sedov blast needs an ideal gas");
-    auto ic = uniform_box<D>(g.box, g.boundary, g.count, g.lattice, rho,
-                             internal_energy(s, rho, p0), s);
+    auto ic =
+        uniform_box<D>(g.box, g.boundary, g.count, g.lattice, rho, internal_energy(s, rho, p0), s);
     const Vec<D> c = centre_of(g);
     kernels::with_kernel<D>(kernel, [&](auto k) { inject_energy<D, decltype(k)>(ic, c, energy); });
     exact = sedov_exact(D, energy, rho, s.gamma, p0, g.mid, 0.5 * (g.hi[0] - g.lo[0]));
@@ -145,8 +145,8 @@ InitialData<D> set_up_noh(io::KeyReader &in, const Geometry<D> &g, const Setting
     const Real speed = in.real("initial.speed");
     const Real p0 = in.real("initial.p0");
     if (s.eos != Eos::ideal) in.fail("eos.kind", "the Noh problem needs an ideal gas");
-    auto ic = uniform_box<D>(g.box, g.boundary, g.count, g.lattice, rho,
-                             internal_energy(s, rho, p0), s);
+    auto ic =
+        uniform_box<D>(g.box, g.boundary, g.count, g.lattice, rho, internal_energy(s, rho, p0), s);
     const Vec<D> c = centre_of(g);
     for (std::size_t i = 0; i < ic.x.size(); ++i) {
         const Vec<D> d = ic.x[i] - c;
@@ -228,8 +228,7 @@ void smooth_interfaces(InitialData<2> &ic, const Geometry<2> &g, const ShearFlow
     }
 }
 
-InitialData<2> set_up_kelvin_helmholtz(io::KeyReader &in, const Geometry<2> &g,
-                                       const Settings &s) {
+InitialData<2> set_up_kelvin_helmholtz(io::KeyReader &in, const Geometry<2> &g, const Settings &s) {
     ShearFlow f{};
     f.rho_in = in.real("initial.rho_inner");
     f.rho_out = in.real("initial.rho_outer");
@@ -250,14 +249,16 @@ InitialData<2> set_up_kelvin_helmholtz(io::KeyReader &in, const Geometry<2> &g,
     f.y1 = g.lo[1] + 0.25 * f.Ly;
     f.y2 = g.lo[1] + 0.75 * f.Ly;
     const Real cell = g.lattice == Lattice::bcc ? std::sqrt(2.0) : 1.0;
-    auto vel = [&f](bool inner) { return [&f, inner](const Vec<2> &x) { return f.velocity(inner, x); }; };
+    auto vel = [&f](bool inner) {
+        return [&f, inner](const Vec<2> &x) { return f.velocity(inner, x); };
+    };
     const Real e_in = internal_energy(s, f.rho_in, f.p), e_out = internal_energy(s, f.rho_out, f.p);
-    add_region<2>(ic, Vec<2>{{g.lo[0], g.lo[1]}}, Vec<2>{{g.hi[0], f.y1}}, d_out * cell,
-                  g.lattice, f.rho_out, s.eta, vel(false), [&](const Vec<2> &) { return e_out; });
+    add_region<2>(ic, Vec<2>{{g.lo[0], g.lo[1]}}, Vec<2>{{g.hi[0], f.y1}}, d_out * cell, g.lattice,
+                  f.rho_out, s.eta, vel(false), [&](const Vec<2> &) { return e_out; });
     add_region<2>(ic, Vec<2>{{g.lo[0], f.y1}}, Vec<2>{{g.hi[0], f.y2}}, d_in * cell, g.lattice,
                   f.rho_in, s.eta, vel(true), [&](const Vec<2> &) { return e_in; });
-    add_region<2>(ic, Vec<2>{{g.lo[0], f.y2}}, Vec<2>{{g.hi[0], g.hi[1]}}, d_out * cell,
-                  g.lattice, f.rho_out, s.eta, vel(false), [&](const Vec<2> &) { return e_out; });
+    add_region<2>(ic, Vec<2>{{g.lo[0], f.y2}}, Vec<2>{{g.hi[0], g.hi[1]}}, d_out * cell, g.lattice,
+                  f.rho_out, s.eta, vel(false), [&](const Vec<2> &) { return e_out; });
     // 0 keeps SWIFT's sharp interfaces.
     const Real L = in.real("initial.smoothing");
     if (L > 0) smooth_interfaces(ic, g, f, L, s);

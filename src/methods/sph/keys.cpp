@@ -64,9 +64,8 @@ std::string kind(const KeyValues &v) { return v.string("initial.kind"); }
 // shrink with resolution and flattens convergence).
 std::optional<KeyValue> default_eta(const KeyValues &v) {
     const kernels::KernelKind kernel = kernels::kernel_from_name(v.string("sph.kernel"));
-    const bool bspline =
-        kernel == kernels::kernel_kind<kernels::CubicSpline> ||
-        kernel == kernels::kernel_kind<kernels::QuinticSpline>;
+    const bool bspline = kernel == kernels::kernel_kind<kernels::CubicSpline> ||
+                         kernel == kernels::kernel_kind<kernels::QuinticSpline>;
     if (dimension(v) == 1 && bspline) return Real(1);
     return kernels::with_kernel<1>(kernel, [](auto k) { return decltype(k)::default_eta; });
 }
@@ -95,8 +94,8 @@ std::vector<Key> settings_keys() {
     return {
         Key::choice("sph.scheme", scheme_names(), d.scheme)
             .doc("equations of motion: grad-h density-energy form, or the lecture's"),
-        Key::string("sph.kernel", "cubic").doc(std::string("kernel: ") +
-                                               std::string(kernels::kernel_names())),
+        Key::string("sph.kernel", "cubic")
+            .doc(std::string("kernel: ") + std::string(kernels::kernel_names())),
         Key::real("sph.eta", std::nullopt, Bounds::between(0.8, 3))
             .default_by(default_eta, "1 in 1D with cubic or quintic, else the kernel's")
             .doc("h = eta (m/rho)^(1/D)"),
@@ -116,23 +115,24 @@ std::vector<Key> settings_keys() {
         Key::choice("sph.viscosity.switch", viscosity_switch_names(), d.viscosity_switch)
             .doc("time-dependent alpha: none, Morris & Monaghan (1997), Cullen & Dehnen (2010)"),
         Key::real("sph.viscosity.alpha_min", d.alpha_min)
-            .bounds_by([](const KeyValues &v) {
-                return Bounds::between(0, v.real("sph.viscosity.alpha"));
-            }, "in [0, sph.viscosity.alpha]")
+            .bounds_by(
+                [](const KeyValues &v) {
+                    return Bounds::between(0, v.real("sph.viscosity.alpha"));
+                },
+                "in [0, sph.viscosity.alpha]")
             .doc("floor of the switch")
             .used_unless("sph.viscosity.switch", {"none"}),
         Key::real("sph.viscosity.decay", d.decay_length, Bounds::between(0.01, 1))
             .doc("decay: tau = h / (decay c)")
             .used_unless("sph.viscosity.switch", {"none"}),
         Key::boolean("sph.viscosity.balsara", std::nullopt)
-            .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
-                return dimension(v) > 1;
-            }, "true in 2D and 3D, false in 1D")
+            .default_by(
+                [](const KeyValues &v) -> std::optional<KeyValue> { return dimension(v) > 1; },
+                "true in 2D and 3D, false in 1D")
             .doc("Balsara (1995) shear limiter"),
         Key::real("sph.conductivity.alpha", d.alpha_u, Bounds::between(0, 10))
             .doc("artificial conductivity alpha_u (its maximum with the switch)"),
-        Key::choice("sph.conductivity.switch", conductivity_switch_names(),
-                    d.conductivity_switch)
+        Key::choice("sph.conductivity.switch", conductivity_switch_names(), d.conductivity_switch)
             .doc("time-dependent alpha_u: none, or Price (2008)"),
         Key::real("sph.conductivity.beta", d.conductivity_beta, Bounds::between(0, 10))
             .doc("growth rate beta_u of the switch")
@@ -160,10 +160,12 @@ std::vector<Key> state_keys(const std::string &side, Real rho, Real p) {
             .doc("velocity " + side + " of initial.x0")
             .used_when("initial.kind", {"riemann"}),
         Key::real(prefix + ".p", std::nullopt, Bounds::non_negative())
-            .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
-                if (v.string("eos.kind") == eos_names().name(Eos::ideal)) return std::nullopt;
-                return Real(0);
-            }, "required with eos.kind = ideal, else 0")
+            .default_by(
+                [](const KeyValues &v) -> std::optional<KeyValue> {
+                    if (v.string("eos.kind") == eos_names().name(Eos::ideal)) return std::nullopt;
+                    return Real(0);
+                },
+                "required with eos.kind = ideal, else 0")
             .doc("pressure " + side + " of initial.x0")
             .used_when("initial.kind", {"riemann"})
             .example_value(p),
@@ -190,10 +192,12 @@ std::vector<Key> case_keys() {
                                     "tube, noh, gresho and kelvin_helmholtz 1)")
             .doc("upper corner, one value per axis"),
         Key::choice("domain.boundary", boundary_names(), std::nullopt)
-            .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
-                const std::string k = kind(v);
-                return std::string(k == "riemann" ? "walls" : k == "noh" ? "open" : "periodic");
-            }, "walls for riemann, open for noh, else periodic")
+            .default_by(
+                [](const KeyValues &v) -> std::optional<KeyValue> {
+                    const std::string k = kind(v);
+                    return std::string(k == "riemann" ? "walls" : k == "noh" ? "open" : "periodic");
+                },
+                "walls for riemann, open for noh, else periodic")
             .doc("along x for tubes (the other axes periodic), else on every axis"),
     };
     for (auto &k : state_keys("left", 1, 1)) out.push_back(std::move(k));
@@ -205,12 +209,16 @@ std::vector<Key> blast_keys() {
     const std::vector<std::string> blasts{"sedov", "noh"};
     return {
         Key::real("initial.x0", std::nullopt)
-            .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
-                return 0.5 * (v.reals("domain.lo")[0] + v.reals("domain.hi")[0]);
-            }, "mid-tube")
-            .bounds_by([](const KeyValues &v) {
-                return Bounds{v.reals("domain.lo")[0], v.reals("domain.hi")[0], true, true};
-            }, "inside the domain along x")
+            .default_by(
+                [](const KeyValues &v) -> std::optional<KeyValue> {
+                    return 0.5 * (v.reals("domain.lo")[0] + v.reals("domain.hi")[0]);
+                },
+                "mid-tube")
+            .bounds_by(
+                [](const KeyValues &v) {
+                    return Bounds{v.reals("domain.lo")[0], v.reals("domain.hi")[0], true, true};
+                },
+                "inside the domain along x")
             .doc("position of the interface")
             .used_when("initial.kind", {"riemann"}),
         Key::choice("particles.contrast", contrast_names(), Contrast::spacing)
@@ -243,7 +251,9 @@ std::vector<Key> kelvin_helmholtz_keys() {
         Key::real("initial.rho_outer", 1.0, Bounds::positive())
             .doc("density outside the strip")
             .used_when("initial.kind", kh),
-        Key::real("initial.p", 2.5, Bounds::positive()).doc("pressure").used_when("initial.kind", kh),
+        Key::real("initial.p", 2.5, Bounds::positive())
+            .doc("pressure")
+            .used_when("initial.kind", kh),
         Key::real("initial.speed", 0.5).doc("vx = +-speed").used_when("initial.kind", kh),
         Key::real("initial.amplitude", 0.1)
             .doc("amplitude of the vy seed")
@@ -261,8 +271,8 @@ std::vector<Key> kelvin_helmholtz_keys() {
 
 const io::KeyTable &keys() {
     static const io::KeyTable table("sph", [] {
-        std::vector<Key> all{Key::integer("domain.dimension", 1, Bounds::between(1, 3))
-                                 .doc("dimension of the run")};
+        std::vector<Key> all{
+            Key::integer("domain.dimension", 1, Bounds::between(1, 3)).doc("dimension of the run")};
         for (auto *part : {settings_keys, case_keys, blast_keys, kelvin_helmholtz_keys})
             for (auto &k : part()) all.push_back(std::move(k));
         return all;

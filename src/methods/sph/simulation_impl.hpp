@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "engine/solver.hpp"
 #include "particula/core/error_norms.hpp"
 #include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/simulation.hpp"
-#include "engine/solver.hpp"
 #include "particula/neighbours/cell_list.hpp"
 
 namespace particula::sph {

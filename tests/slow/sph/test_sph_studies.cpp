@@ -6,11 +6,11 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "engine/solver.hpp"
 #include "particula/exact/euler_riemann.hpp"
 #include "particula/exact/sedov.hpp"
 #include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/initial.hpp"
-#include "engine/solver.hpp"
 #include "particula/neighbours/cell_list.hpp"
 
 using namespace particula;

@@ -89,12 +89,13 @@ TYPED_TEST(FluxType, SelectedByName) {
     for (Real u : kStates) {
         const auto a = flux.jet(u), b = TypeParam{}.jet(u);
         for (std::size_t k = 0; k < a.size(); ++k)
-            EXPECT_NEAR(a[k], b[k], 4 * std::numeric_limits<Real>::epsilon() *
-                                        std::max(Real(1), std::abs(b[k])))
+            EXPECT_NEAR(a[k], b[k],
+                        4 * std::numeric_limits<Real>::epsilon() *
+                            std::max(Real(1), std::abs(b[k])))
                 << "u = " << u << ", derivative " << k;
     }
-    EXPECT_EQ(Flux::parameter(TypeParam::name).has_value(),
-              requires { TypeParam::parameter; });
+    EXPECT_EQ(
+        Flux::parameter(TypeParam::name).has_value(), requires { TypeParam::parameter; });
     EXPECT_EQ(Flux(TypeParam{}).name(), TypeParam::name);
 }
 
@@ -107,7 +108,8 @@ TEST(FluxNames, FromTheListAndUnknownNamesRejected) {
         FAIL() << "expected InputError";
     } catch (const particula::InputError &e) {
         const std::string msg = e.what();
-        for (std::string_view n : AllFluxes::names) EXPECT_NE(msg.find(n), std::string::npos) << msg;
+        for (std::string_view n : AllFluxes::names)
+            EXPECT_NE(msg.find(n), std::string::npos) << msg;
     }
     // An expression is a user flux, with its text as name; quadratic found by sampling.
     const Flux user = Flux::from_spec("u^2/2 + u");

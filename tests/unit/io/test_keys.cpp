@@ -33,12 +33,16 @@ const KeyTable &table() {
                 .doc("coats")
                 .example_value(std::int64_t(2)),
             Key::real("paint.thickness", std::nullopt)
-                .default_by([](const KeyValues &v) -> std::optional<KeyValue> {
-                    return 0.1 * Real(v.integer("paint.coats"));
-                }, "0.1 per coat")
-                .bounds_by([](const KeyValues &v) {
-                    return Bounds::between(0, Real(v.integer("paint.coats")));
-                }, "in [0, paint.coats]")
+                .default_by(
+                    [](const KeyValues &v) -> std::optional<KeyValue> {
+                        return 0.1 * Real(v.integer("paint.coats"));
+                    },
+                    "0.1 per coat")
+                .bounds_by(
+                    [](const KeyValues &v) {
+                        return Bounds::between(0, Real(v.integer("paint.coats")));
+                    },
+                    "in [0, paint.coats]")
                 .doc("thickness"),
             Key::real("paint.shade", 1.0).doc("shade of red").used_when("paint.colour", {"red"}),
             Key::real("paint.shade", 2.0, Bounds::positive())
@@ -76,7 +80,7 @@ TEST(Keys, ReaderTakesDefaultsBoundsAndChoicesFromTheTable) {
     EXPECT_DOUBLE_EQ(r.real("paint.gloss"), 0.5);
     EXPECT_EQ(r.integer("paint.coats"), 3);
     EXPECT_DOUBLE_EQ(r.real("paint.thickness"), 0.1 * 3); // computed from paint.coats
-    EXPECT_DOUBLE_EQ(r.real("paint.shade"), 2.0);          // the entry of the blue choice
+    EXPECT_DOUBLE_EQ(r.real("paint.shade"), 2.0);         // the entry of the blue choice
     EXPECT_NO_THROW(cfg.check_all_used());
     EXPECT_NE(cfg.resolved_toml().find("gloss = 0.5"), std::string::npos);
 

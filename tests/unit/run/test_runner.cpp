@@ -61,14 +61,14 @@ private:
 };
 
 run::PreparedRun make_run(const std::string &toml, Real dt, Real fail_at = -1) {
-    run::PreparedRun r{.config = io::Config::from_string(toml, "decay.toml"),
-                       .sim = std::make_unique<Decay>(4, dt, fail_at),
-                       .method = "decay",
-                       .t_end = 1.0,
-                       .output_times = {0.25, 0.5, 1.0},
-                       .diagnostics_every = 3,
-                       .writers = {io::make_hdf5_writer, io::make_curves_writer,
-                                   io::make_csv_writer}};
+    run::PreparedRun r{
+        .config = io::Config::from_string(toml, "decay.toml"),
+        .sim = std::make_unique<Decay>(4, dt, fail_at),
+        .method = "decay",
+        .t_end = 1.0,
+        .output_times = {0.25, 0.5, 1.0},
+        .diagnostics_every = 3,
+        .writers = {io::make_hdf5_writer, io::make_curves_writer, io::make_csv_writer}};
     return r;
 }
 

@@ -144,8 +144,8 @@ TEST(SphFactory, KeysOfAnotherChoiceNameTheChoice) {
                   std::string::npos)
             << e.what();
     }
-    EXPECT_NO_THROW(make(sod_text, {"sph.viscosity.switch=\"cullen_dehnen\"",
-                                    "sph.viscosity.alpha_min=0.05"}));
+    EXPECT_NO_THROW(
+        make(sod_text, {"sph.viscosity.switch=\"cullen_dehnen\"", "sph.viscosity.alpha_min=0.05"}));
     EXPECT_THROW(make(sod_text, {"sph.viscosity.switch=\"cullen_dehnen\"",
                                  "sph.viscosity.alpha=0.5", "sph.viscosity.alpha_min=0.6"}),
                  InputError);

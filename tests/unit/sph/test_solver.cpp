@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include "engine/solver.hpp"
 #include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/initial.hpp"
-#include "engine/solver.hpp"
 #include "particula/neighbours/cell_list.hpp"
 
 using namespace particula;

@@ -5,10 +5,10 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "engine/solver.hpp"
 #include "particula/exact/sedov.hpp"
 #include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/initial.hpp"
-#include "engine/solver.hpp"
 #include "particula/neighbours/cell_list.hpp"
 
 using namespace particula;

@@ -42,9 +42,9 @@ public:
         m_p.h.resize(total);
         m_cache.prepare(m_n);
         const bool usable = total == m_n && m_set.verlet_skin > 0;
-        m_plan = m_cache.plan_verlet(std::span<const Vec<D>>(m_p.x.data(), m_n), m_box, usable,
-                                     m_set.verlet_skin * K::support * h_cell,
-                                     m_n > light_threshold);
+        m_plan =
+            m_cache.plan_verlet(std::span<const Vec<D>>(m_p.x.data(), m_n), m_box, usable,
+                                m_set.verlet_skin * K::support * h_cell, m_n > light_threshold);
         stats.lists_rebuilt = stats.lists_rebuilt || m_plan.rebuild;
         stats.lists_reused = stats.lists_reused || m_plan.reuse;
         m_search_h = search_h;

@@ -43,8 +43,8 @@ struct PairTotals {
 template <int D, class K, class S>
 class ForceLoop {
 public:
-    ForceLoop(const Settings &set, const Box<D> &box, Particles<D> &p,
-              NeighbourCache<D, S> &cache, std::vector<PairData<D>> &pair, std::size_t n)
+    ForceLoop(const Settings &set, const Box<D> &box, Particles<D> &p, NeighbourCache<D, S> &cache,
+              std::vector<PairData<D>> &pair, std::size_t n)
         : m_set(set), m_p(p), m_cache(cache), m_pair(pair), m_n(n), m_image(box), m_box(box) {}
 
     /// Forces on the n real particles from every particle and mirror particle; h_median sizes

@@ -42,29 +42,29 @@ struct Column : std::vector<T> {
 template <int D>
 struct Particles {
     // Real particles occupy [0, n); mirror particles follow in the ghosted columns.
-    Column<Vec<D>, sorted | mirrored> x;                      ///< position
-    Column<Vec<D>, sorted | mirrored> v;                      ///< velocity (predicted in a step)
-    Column<Real, sorted | ghost_on_make> m;                   ///< mass
-    Column<Real, sorted | ghost_after_density> e;             ///< specific internal energy
-    Column<Real, sorted | ghost_after_density> h;             ///< smoothing length
-    Column<ParticleId, sorted> id;                            ///< identifier, 1-based
-    Column<Real, sorted> alpha;                               ///< viscosity parameter
-    Column<Real, sorted | ghost_after_density> alpha_u;       ///< conductivity parameter
-    Column<Real, sorted> divv_old;                            ///< div v of the last step
-    Column<Vec<D>, sorted> v_half;                            ///< velocity at the half step
-    Column<Real, sorted> e_half;                              ///< energy at the half step
-    Column<Real, ghost_after_density> rho;                    ///< density by summation
-    Column<Real, ghost_after_density> omega;                  ///< grad-h factor
-    Column<Real, ghost_after_density> p;                      ///< pressure
-    Column<Real, ghost_after_density> c;                      ///< sound speed
-    Column<Real, ghost_after_density> visc;                   ///< alpha times Balsara factor
-    Column<Vec<D>, 0> a;                                      ///< acceleration
-    Column<Real, 0> de;                                       ///< de/dt
-    Column<Real, 0> vsig;                                     ///< largest signal velocity
-    Column<Real, 0> divv;                                     ///< div v
-    Column<Real, 0> curlv;                                    ///< |curl v|
-    Column<Real, 0> balsara;                                  ///< Balsara (1995) factor
-    Column<Real, 0> lapu;                                     ///< |lap u| for the conductivity
+    Column<Vec<D>, sorted | mirrored> x;                ///< position
+    Column<Vec<D>, sorted | mirrored> v;                ///< velocity (predicted in a step)
+    Column<Real, sorted | ghost_on_make> m;             ///< mass
+    Column<Real, sorted | ghost_after_density> e;       ///< specific internal energy
+    Column<Real, sorted | ghost_after_density> h;       ///< smoothing length
+    Column<ParticleId, sorted> id;                      ///< identifier, 1-based
+    Column<Real, sorted> alpha;                         ///< viscosity parameter
+    Column<Real, sorted | ghost_after_density> alpha_u; ///< conductivity parameter
+    Column<Real, sorted> divv_old;                      ///< div v of the last step
+    Column<Vec<D>, sorted> v_half;                      ///< velocity at the half step
+    Column<Real, sorted> e_half;                        ///< energy at the half step
+    Column<Real, ghost_after_density> rho;              ///< density by summation
+    Column<Real, ghost_after_density> omega;            ///< grad-h factor
+    Column<Real, ghost_after_density> p;                ///< pressure
+    Column<Real, ghost_after_density> c;                ///< sound speed
+    Column<Real, ghost_after_density> visc;             ///< alpha times Balsara factor
+    Column<Vec<D>, 0> a;                                ///< acceleration
+    Column<Real, 0> de;                                 ///< de/dt
+    Column<Real, 0> vsig;                               ///< largest signal velocity
+    Column<Real, 0> divv;                               ///< div v
+    Column<Real, 0> curlv;                              ///< |curl v|
+    Column<Real, 0> balsara;                            ///< Balsara (1995) factor
+    Column<Real, 0> lapu;                               ///< |lap u| for the conductivity
 
     /// Calls f(column) for every column above, in declaration order.
     template <class F>

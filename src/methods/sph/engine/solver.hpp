@@ -111,8 +111,7 @@ Solver<D, K, S>::Solver(InitialData<D> init, const Settings &settings)
         init.h.size() != m_n)
         throw InputError("sph: initial arrays of different lengths");
     for (int a = 0; a < D; ++a)
-        if ((init.boundary[std::size_t(a)] == Boundary::periodic) !=
-            m_box.periodic[std::size_t(a)])
+        if ((init.boundary[std::size_t(a)] == Boundary::periodic) != m_box.periodic[std::size_t(a)])
             throw InputError("sph: box periodicity and boundary kinds disagree");
     engine::adopt(m_p.x, std::move(init.x));
     engine::adopt(m_p.v, std::move(init.v));
