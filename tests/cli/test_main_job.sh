@@ -2,19 +2,7 @@
 # The README's main job end to end: run, verify, convergence, plot, and the files they write.
 set -u
 particula=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-passed=0
-check() { # description, command...
-  local what=$1
-  shift
-  if "$@" >"$tmp/log" 2>&1; then
-    echo "ok   $what"; passed=$((passed + 1))
-  else
-    echo "FAIL $what"; cat "$tmp/log"; failures=$((failures + 1))
-  fi
-}
+source "$(dirname "$0")/check.sh"
 python=/usr/bin/python3
 [[ -x $python ]] || python=python3
 case=${PARTICULA_MAIN_CASE:-continuity_sine}
@@ -42,5 +30,4 @@ check "convergence writes table and plot" "$particula" convergence $case --level
 check "convergence.csv" test -s "$tmp/conv/convergence.csv"
 check "convergence.png" test -s "$tmp/conv/convergence.png"
 check "plot of a run directory" "$particula" plot "$tmp/run"
-echo "$passed passed, $failures failed"
-[[ $failures -eq 0 ]]
+finish

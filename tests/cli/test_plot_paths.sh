@@ -3,19 +3,7 @@
 # scripts are started with an argument vector, never through a shell.
 set -u
 particula=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-passed=0
-check() { # description, command...
-  local what=$1
-  shift
-  if "$@" >"$tmp/log" 2>&1; then
-    echo "ok   $what"; passed=$((passed + 1))
-  else
-    echo "FAIL $what"; cat "$tmp/log"; failures=$((failures + 1))
-  fi
-}
+source "$(dirname "$0")/check.sh"
 run_dir="$tmp/a run's \"dir\" \$HOME; x"
 conv_dir="$tmp/conv 'one' \"two\""
 
@@ -28,5 +16,4 @@ check "convergence into $conv_dir" "$particula" convergence continuity_sine --le
   --output "$conv_dir"
 check "convergence.png in it" test -s "$conv_dir/convergence.png"
 check "nothing written beside them" bash -c '[[ $(ls -A "$1" | wc -l) -eq 3 ]]' _ "$tmp"
-echo "$passed passed, $failures failed"
-[[ $failures -eq 0 ]]
+finish

@@ -123,15 +123,22 @@ InitialData<D> set_up_riemann(io::KeyReader &in, const Geometry<D> &g, const Set
     return ic;
 }
 
+/// A uniform ideal gas of density rho and pressure p0 at rest on the lattice (the blasts).
+template <int D>
+InitialData<D> ideal_gas_at_rest(io::KeyReader &in, const Geometry<D> &g, const Settings &s,
+                                 Real rho, Real p0, const char *problem) {
+    if (s.eos != Eos::ideal) in.fail("eos.kind", fmt::format("{} needs an ideal gas", problem));
+    return uniform_box<D>(g.box, g.boundary, g.count, g.lattice, rho, internal_energy(s, rho, p0),
+                          s);
+}
+
 template <int D>
 InitialData<D> set_up_sedov(io::KeyReader &in, const Geometry<D> &g, const Settings &s,
                             kernels::KernelKind kernel, ExactSolution &exact) {
     const Real energy = in.real("initial.energy");
     const Real rho = in.real("initial.rho");
     const Real p0 = in.real("initial.p0");
-    if (s.eos != Eos::ideal) in.fail("eos.kind", "the Sedov blast needs an ideal gas");
-    auto ic =
-        uniform_box<D>(g.box, g.boundary, g.count, g.lattice, rho, internal_energy(s, rho, p0), s);
+    auto ic = ideal_gas_at_rest(in, g, s, rho, p0, "the Sedov blast");
     const Vec<D> c = centre_of(g);
     kernels::with_kernel<D>(kernel, [&](auto k) { inject_energy<D, decltype(k)>(ic, c, energy); });
     exact = sedov_exact(D, energy, rho, s.gamma, p0, g.mid, 0.5 * (g.hi[0] - g.lo[0]));
@@ -144,9 +151,7 @@ InitialData<D> set_up_noh(io::KeyReader &in, const Geometry<D> &g, const Setting
     const Real rho = in.real("initial.rho");
     const Real speed = in.real("initial.speed");
     const Real p0 = in.real("initial.p0");
-    if (s.eos != Eos::ideal) in.fail("eos.kind", "the Noh problem needs an ideal gas");
-    auto ic =
-        uniform_box<D>(g.box, g.boundary, g.count, g.lattice, rho, internal_energy(s, rho, p0), s);
+    auto ic = ideal_gas_at_rest(in, g, s, rho, p0, "the Noh problem");
     const Vec<D> c = centre_of(g);
     for (std::size_t i = 0; i < ic.x.size(); ++i) {
         const Vec<D> d = ic.x[i] - c;

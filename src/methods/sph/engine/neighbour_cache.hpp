@@ -40,10 +40,9 @@ public:
     /// all the time, and vector headers side by side would share a line (false sharing).
     struct alignas(64) IndexList : std::vector<std::uint32_t> {};
 
-    S grid;     ///< cell list of every particle (real and mirror)
-    S big_grid; ///< only the particles with a large h
-    std::vector<std::size_t> big_index;
-    std::vector<Vec<D>> x_big;
+    S grid;                             ///< cell list of every particle (real and mirror)
+    S big_grid;                         ///< only the particles with a large h
+    std::vector<std::size_t> big_index; ///< big_grid's entry k is particle big_index[k]
 
     /// Sizes the per-thread and per-particle arrays of the density loop.
     void prepare(std::size_t n) {
@@ -55,7 +54,6 @@ public:
         m_radius.resize(n);
     }
     Candidates<D> &scratch(std::size_t thread) { return m_scratch[thread]; }
-    const Candidates<D> &scratch(std::size_t thread) const { return m_scratch[thread]; }
 
     /// Verlet lists: candidates within the gather radius plus a skin at the positions x_ref,
     /// valid while the particles have moved less than the skin allows.  They are rebuilt when
@@ -189,18 +187,19 @@ public:
     bool build_big_grid(std::span<const Vec<D>> x, std::span<const Real> h, Real h_big,
                         const Box<D> &box, Real cell) {
         big_index.clear();
-        x_big.clear();
+        m_x_big.clear();
         for (std::size_t j = 0; j < x.size(); ++j)
             if (h[j] > h_big) {
                 big_index.push_back(j);
-                x_big.push_back(x[j]);
+                m_x_big.push_back(x[j]);
             }
         if (big_index.empty()) return false;
-        big_grid.build(std::span<const Vec<D>>(x_big.data(), x_big.size()), box, cell);
+        big_grid.build(std::span<const Vec<D>>(m_x_big.data(), m_x_big.size()), box, cell);
         return true;
     }
 
 private:
+    std::vector<Vec<D>> m_x_big; ///< positions of the big_index particles
     std::vector<std::uint32_t> m_walk;
     std::vector<Candidates<D>> m_scratch;
     // Candidate lists of the last density loop: per thread, and per particle where it lies.

@@ -63,7 +63,6 @@ struct Particles {
     Column<Real, 0> vsig;                               ///< largest signal velocity
     Column<Real, 0> divv;                               ///< div v
     Column<Real, 0> curlv;                              ///< |curl v|
-    Column<Real, 0> balsara;                            ///< Balsara (1995) factor
     Column<Real, 0> lapu;                               ///< |lap u| for the conductivity
 
     /// Calls f(column) for every column above, in declaration order.
@@ -71,9 +70,9 @@ struct Particles {
     void for_each_column(F &&f) {
         f(x), f(v), f(m), f(e), f(h), f(id), f(alpha), f(alpha_u), f(divv_old), f(v_half),
             f(e_half), f(rho), f(omega), f(p), f(c), f(visc), f(a), f(de), f(vsig), f(divv),
-            f(curlv), f(balsara), f(lapu);
+            f(curlv), f(lapu);
     }
-    static constexpr std::size_t column_count = 23;
+    static constexpr std::size_t column_count = 22;
 };
 
 // Every member is a column and every column is in the list: a column added to the struct

@@ -259,7 +259,6 @@ void Solver<D, K, S>::thermodynamics() {
     m_p.p.resize(total);
     m_p.c.resize(total);
     m_p.visc.resize(total);
-    m_p.balsara.resize(m_n);
     const bool balsara = m_set.balsara && D > 1;
     const auto n = static_cast<std::ptrdiff_t>(m_n);
 #pragma omp parallel for schedule(static) if (m_n > engine::light_threshold)
@@ -269,7 +268,6 @@ void Solver<D, K, S>::thermodynamics() {
         m_p.c[i] = m_eos.sound_speed_of(m_p.rho[i], m_p.p[i]);
         const Real b =
             balsara ? engine::balsara_factor(m_p.divv[i], m_p.curlv[i], m_p.c[i], m_p.h[i]) : 1;
-        m_p.balsara[i] = b;
         m_p.visc[i] = m_p.alpha[i] * b;
     }
 }
