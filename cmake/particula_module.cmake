@@ -9,13 +9,18 @@ function(particula_target_options target)
   endif()
 endfunction()
 
-# Precompiled headers: the standard and third-party headers that nearly every file includes are
-# parsed once per library (and once for all the tests, PARTICULA_TEST_PCH_HEADERS) instead of
-# once per file.  They change no code, only the build time.
-option(PARTICULA_PCH "Precompile the common headers" ON)
-set(PARTICULA_PCH_HEADERS <algorithm> <array> <cmath> <cstddef> <functional> <map> <memory>
-    <optional> <string> <string_view> <vector> <fmt/format.h>)
-set(PARTICULA_TEST_PCH_HEADERS ${PARTICULA_PCH_HEADERS} <gtest/gtest.h>)
+# Unity builds: the files of a module are compiled together, so that the headers they share are
+# parsed once per module rather than once per file (the files stay one job each for the reader).
+# A file that is heavy on its own (the SPH solvers) is marked SKIP_UNITY_BUILD_INCLUSION by its
+# module, so that the two cores still compile the heavy files side by side.
+option(PARTICULA_UNITY "Compile the files of each module together (unity build)" ON)
+
+# Precompiled headers for the tests: the standard and third-party headers that every test
+# includes are parsed once for all the tests (PARTICULA_TEST_PCH_HEADERS) instead of once per
+# test.  They change no code, only the build time.
+option(PARTICULA_PCH "Precompile the headers common to the tests" ON)
+set(PARTICULA_TEST_PCH_HEADERS <algorithm> <array> <cmath> <cstddef> <functional> <map> <memory>
+    <optional> <string> <string_view> <vector> <fmt/format.h> <gtest/gtest.h>)
 
 # particula_add_module(NAME <module> [DIR <dir below src/>] DEPENDS <targets...>)
 # One static library per module, built from every .cpp file in src/<dir>; its public
@@ -37,8 +42,8 @@ function(particula_add_module)
     set(scope PUBLIC)
     set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
     particula_target_options(${target})
-    if(PARTICULA_PCH)
-      target_precompile_headers(${target} PRIVATE ${PARTICULA_PCH_HEADERS})
+    if(PARTICULA_UNITY)
+      set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
     endif()
   endif()
   add_library(particula::${ARG_NAME} ALIAS ${target})
@@ -91,6 +96,7 @@ function(particula_add_tests)
     gtest_discover_tests(${target}
       TEST_PREFIX "${prefix}."
       PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT}
-      DISCOVERY_TIMEOUT 60)
+      DISCOVERY_TIMEOUT 60
+      DISCOVERY_MODE PRE_TEST)
   endforeach()
 endfunction()

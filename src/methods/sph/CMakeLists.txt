@@ -6,3 +6,6 @@ add_library(particula_sph_engine INTERFACE)
 add_library(particula::sph_engine ALIAS particula_sph_engine)
 target_include_directories(particula_sph_engine INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(particula_sph_engine INTERFACE particula_sph)
+# Each solver file takes most of a minute on its own: compiled side by side, not in one unity file.
+set_source_files_properties(simulation_1d.cpp simulation_2d.cpp simulation_3d.cpp solver_cubic.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
