@@ -22,6 +22,10 @@ namespace {
 Settings read_settings(io::KeyReader &in, kernels::KernelKind &kernel) {
     Settings s;
     s.scheme = in.choice("sph.scheme", scheme_names());
+    s.density = in.choice("sph.density", density_names());
+    s.smoothing = in.choice("sph.smoothing_length", smoothing_length_names());
+    s.h_fixed = in.real("sph.h_fixed");
+    s.energy = in.choice("sph.energy", energy_form_names());
     try {
         kernel = kernels::kernel_from_name(in.string("sph.kernel"));
     } catch (const InputError &err) {

@@ -9,8 +9,28 @@
 namespace particula::sph {
 
 const io::EnumNames<Scheme> &scheme_names() {
+    // "lecture" is kept as another name of the symmetric scheme.
     static const io::EnumNames<Scheme> names{{Scheme::gradh, "gradh"},
-                                             {Scheme::lecture, "lecture"}};
+                                             {Scheme::monaghan_1992, "monaghan_1992"},
+                                             {Scheme::monaghan_1992, "lecture"}};
+    return names;
+}
+
+const io::EnumNames<Density> &density_names() {
+    static const io::EnumNames<Density> names{{Density::summation, "summation"},
+                                              {Density::continuity, "continuity"}};
+    return names;
+}
+
+const io::EnumNames<SmoothingLength> &smoothing_length_names() {
+    static const io::EnumNames<SmoothingLength> names{{SmoothingLength::adaptive, "adaptive"},
+                                                      {SmoothingLength::fixed, "fixed"}};
+    return names;
+}
+
+const io::EnumNames<EnergyForm> &energy_form_names() {
+    static const io::EnumNames<EnergyForm> names{{EnergyForm::own, "own"},
+                                                 {EnergyForm::neighbour, "neighbour"}};
     return names;
 }
 
@@ -93,7 +113,23 @@ std::vector<Key> settings_keys() {
     const Settings d;
     return {
         Key::choice("sph.scheme", scheme_names(), d.scheme)
-            .doc("equations of motion: grad-h density-energy form, or the lecture's"),
+            .doc("equations of motion: grad-h density-energy form, or the symmetric "
+                 "kernel-average form of Monaghan (1992), the lecture's (alias lecture)"),
+        Key::choice("sph.density", density_names(), d.density)
+            .doc("density by kernel summation, or by the continuity equation"),
+        Key::choice("sph.smoothing_length", smoothing_length_names(), d.smoothing)
+            .doc("smoothing length: adaptive h = eta (m/rho)^(1/D), or one fixed global h"),
+        Key::real("sph.h_fixed", d.h_fixed, Bounds::non_negative())
+            .doc("the fixed h (0: the median h of the initial adaptive solve)")
+            .used_when("sph.smoothing_length", {"fixed"}),
+        Key::choice("sph.energy", energy_form_names(), std::nullopt)
+            .default_by(
+                [](const KeyValues &v) -> std::optional<KeyValue> {
+                    return std::string(v.string("sph.scheme") == "gradh" ? "own" : "neighbour");
+                },
+                "own with gradh, neighbour with monaghan_1992")
+            .doc("pressure term of the energy equation: own p_k/rho_k^2, or the neighbour's "
+                 "p_i/rho_i^2 (the lecture's)"),
         Key::string("sph.kernel", "cubic")
             .doc(std::string("kernel: ") + std::string(kernels::kernel_names())),
         Key::real("sph.eta", std::nullopt, Bounds::between(0.8, 3))

@@ -9,6 +9,7 @@
 #include "engine/solver.hpp"
 #include "particula/core/error_norms.hpp"
 #include "particula/kernels/kernels.hpp"
+#include "particula/methods/sph/interpolant.hpp"
 #include "particula/methods/sph/simulation.hpp"
 #include "particula/neighbours/cell_list.hpp"
 
@@ -56,6 +57,7 @@ public:
         col(fields::viscosity_parameters, m_solver.alpha());
         col(fields::diffusion_parameters, m_solver.alpha_u());
         if (m_exact.at) s.curves.push_back({"exact", exact_curve()});
+        if constexpr (D == 1) s.curves.push_back({"interpolant", interpolant_curve()});
         const auto &set = m_solver.settings();
         s.scheme = {{"Formulation", to_string(set.scheme)},
                     {"Kernel", K::name},
@@ -148,6 +150,29 @@ private:
             const ExactState s = m_exact.at(c, time());
             t.add_row({c, s.rho, s.v, s.p, s.e});
         }
+        return t;
+    }
+
+    /// The normalised (Shepard) SPH interpolant of rho, v, p and e at 4 points per particle
+    /// along the tube: near a wall the plain sum would miss the mirror particles' share.
+    Table interpolant_curve() const {
+        const auto &box = m_solver.box();
+        const std::size_t n = m_solver.size();
+        const std::size_t samples = 4 * n + 1;
+        std::vector<Vec<D>> pts(samples);
+        for (std::size_t k = 0; k < samples; ++k)
+            pts[k][0] = box.lo[0] + box.length(0) * Real(k) / Real(samples - 1);
+        const ParticleCloud<D> cloud{box, m_solver.x(), m_solver.m(), m_solver.rho(), m_solver.h()};
+        const auto kernel = kernels::kernel_from_name(K::name);
+        std::vector<Real> vx(n);
+        for (std::size_t i = 0; i < n; ++i) vx[i] = m_solver.v()[i][0];
+        const std::span<const Real> fields[4] = {m_solver.rho(), vx, m_solver.p(), m_solver.e()};
+        Table t({"x", "rho", "vx", "p", "e"});
+        t.columns[0].resize(samples);
+        for (std::size_t k = 0; k < samples; ++k) t.columns[0][k] = pts[k][0];
+        for (std::size_t c = 0; c < 4; ++c)
+            t.columns[c + 1] =
+                interpolate<D>(kernel, cloud, fields[c], pts, InterpolantForm::shepard).value;
         return t;
     }
 

@@ -53,9 +53,12 @@ TEST(SphFactory, SodFromCaseKeys) {
                            {"Pressures", "p"},
                            {"SmoothingLengths", "h"}})
         EXPECT_TRUE(has_field(s, h5, csv)) << h5;
-    ASSERT_EQ(s.curves.size(), 1u);
+    ASSERT_EQ(s.curves.size(), 2u); // in 1D the SPH interpolant too
     EXPECT_EQ(s.curves[0].name, "exact");
     EXPECT_EQ(s.curves[0].table.names, (std::vector<std::string>{"x", "rho", "vx", "p", "e"}));
+    EXPECT_EQ(s.curves[1].name, "interpolant");
+    EXPECT_EQ(s.curves[1].table.names, s.curves[0].table.names);
+    EXPECT_EQ(s.curves[1].table.rows(), 4 * s.size() + 1);
     const auto errs = sim->errors();
     ASSERT_EQ(errs.size(), 4u);
     for (const auto &f : errs) {

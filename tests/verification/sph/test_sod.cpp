@@ -31,11 +31,11 @@ Settings sod_settings() {
     return s;
 }
 
-SodResult run_sod(std::size_t count, const Settings &s, Real t_end = 0.2) {
+SodResult run_sod(std::size_t count, const Settings &s, Real t_end = 0.2,
+                  Contrast contrast = Contrast::spacing) {
     const Box<1> box(Vec<1>{{-0.5}}, Vec<1>{{0.5}});
     const Primitive l{1, 0, 1}, r{0.125, 0, 0.1};
-    auto ic = riemann_tube<1>(box, {Boundary::wall}, 0.0, l, r, count, Lattice::cubic,
-                              Contrast::spacing, s);
+    auto ic = riemann_tube<1>(box, {Boundary::wall}, 0.0, l, r, count, Lattice::cubic, contrast, s);
     auto sim = make_simulation<1>(std::move(ic), s, kernels::kernel_kind<kernels::CubicSpline>,
                                   sph_test::riemann_solution(l, r, s.gamma, 0.0, -0.5, 0.5));
     const auto t0 = std::chrono::steady_clock::now();
@@ -103,7 +103,7 @@ TEST(SphSod, LectureSchemeConvergesToo) {
     // the same first-order band, checked over one doubling.
     Settings s = sod_settings();
     s.eta = 1.0;
-    s.scheme = Scheme::lecture;
+    s.scheme = Scheme::monaghan_1992;
     const SodResult a = run_sod(100, s), b = run_sod(200, s);
     ASSERT_TRUE(std::isfinite(a.l1_rho) && std::isfinite(b.l1_rho));
     const Real order = std::log(a.l1_rho / b.l1_rho) / std::log(2.0);
@@ -111,4 +111,36 @@ TEST(SphSod, LectureSchemeConvergesToo) {
                order);
     EXPECT_GE(order, 0.7);
     EXPECT_LE(order, 1.5);
+}
+
+namespace {
+
+/// The observed order of L1(rho) over two doublings from n = 100.
+Real observed_order(const Settings &s, Contrast contrast, const char *label) {
+    const SodResult a = run_sod(100, s, 0.2, contrast), b = run_sod(400, s, 0.2, contrast);
+    const Real order = std::log(a.l1_rho / b.l1_rho) / std::log(4.0);
+    fmt::print("{}: L1 rho {:.4e} -> {:.4e}, order {:.3f}\n", label, a.l1_rho, b.l1_rho, order);
+    return order;
+}
+
+} // namespace
+
+TEST(SphSod, ContinuityDensityAndFixedHConverge) {
+    // Density by the continuity equation, and one fixed h (on one lattice, masses in the
+    // density ratio: with equal masses the right state has no neighbours at the left's h).
+    // The shock converges at first order; the contact, smeared by the conductivity's
+    // diffusion (coefficient ~ h v_sig), has a width ~ sqrt(h t) and an L1 error ~ h^(1/2):
+    // the observed order lies in [0.5, 1.5].
+    Settings s = sod_settings();
+    s.eta = 1.0;
+    s.density = Density::continuity;
+    const Real continuity = observed_order(s, Contrast::spacing, "continuity density");
+    EXPECT_GE(continuity, 0.5);
+    EXPECT_LE(continuity, 1.5);
+    Settings f = sod_settings();
+    f.eta = 2.0; // h = 2 dx: the rarefied left state (rho 0.43) keeps ~2 neighbours per side
+    f.smoothing = SmoothingLength::fixed;
+    const Real fixed = observed_order(f, Contrast::mass, "fixed h");
+    EXPECT_GE(fixed, 0.5);
+    EXPECT_LE(fixed, 1.5);
 }

@@ -8,6 +8,9 @@ namespace particula::sph {
 
 const io::KeyTable &keys();
 const io::EnumNames<Scheme> &scheme_names();
+const io::EnumNames<Density> &density_names();
+const io::EnumNames<SmoothingLength> &smoothing_length_names();
+const io::EnumNames<EnergyForm> &energy_form_names();
 const io::EnumNames<Eos> &eos_names();
 const io::EnumNames<ViscositySwitch> &viscosity_switch_names();
 /// sph.conductivity.switch: "none" (false), "price_2008" (true).

@@ -3,6 +3,7 @@
 // these from a case file; tests fill them directly.
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,9 +13,21 @@
 
 namespace particula::sph {
 
-/// Equations of motion: the lecture's (symmetric kernel average, energy equation with the
-/// neighbour's p/rho^2) or the grad-h density-energy form (Springel & Hernquist 2002; Price 2012).
-enum class Scheme { lecture, gradh };
+/// Equations of motion: symmetric SPH with the kernel gradient averaged over the pair and no
+/// grad-h terms (Monaghan 1992, "Smoothed particle hydrodynamics", ARA&A 30, 543; the
+/// equations of the MIT 18.336 particle-methods lecture), or the grad-h density-energy form
+/// (Springel & Hernquist 2002; Price 2012).
+enum class Scheme { monaghan_1992, gradh };
+/// Density by kernel summation, rho_k = sum_i m_i W_ki, or evolved by the continuity equation,
+/// drho_k/dt = sum_i m_i (v_k - v_i) . grad W_ki (started from the summation).
+enum class Density { summation, continuity };
+/// Smoothing length: adaptive, h = eta (m/rho)^(1/D) (solved with the summation density, taken
+/// from the evolved density with the continuity equation), or one fixed global h.
+enum class SmoothingLength { adaptive, fixed };
+/// Pressure term of the energy equation: the particle's own p_k/rho_k^2 (the standard form,
+/// the first law with the continuity equation) or the neighbour's p_i/rho_i^2 (as the lecture
+/// writes it).  With the symmetric momentum equation both conserve the total energy.
+enum class EnergyForm { own, neighbour };
 enum class Eos { ideal, isothermal };
 /// Time-dependent viscosity switch: none (alpha fixed), Morris & Monaghan (1997), or the
 /// simplified Cullen & Dehnen (2010) switch of Price et al. (2018).
@@ -24,6 +37,11 @@ enum class Boundary { periodic, wall, open };
 
 struct Settings {
     Scheme scheme = Scheme::gradh;
+    Density density = Density::summation;
+    SmoothingLength smoothing = SmoothingLength::adaptive;
+    Real h_fixed = 0; ///< the fixed h; 0: the median h of the initial adaptive solve
+    /// Energy equation's pressure term; none: the scheme's own (see energy_form()).
+    std::optional<EnergyForm> energy;
     Eos eos = Eos::ideal;
     Real gamma = 1.4;
     Real sound_speed = 1;    ///< isothermal EOS only
@@ -82,6 +100,19 @@ struct ExactSolution {
     std::function<ExactState(Real coordinate, Real time)> at;
     bool has_energy = true; ///< whether e (and p) are compared
 };
+
+/// Whether the grad-h factor Omega enters (adaptive h solved with the summation density).
+inline bool uses_omega(const Settings &s) {
+    return s.scheme == Scheme::gradh && s.density == Density::summation &&
+           s.smoothing == SmoothingLength::adaptive;
+}
+
+/// The energy equation's pressure term: as set, else the grad-h scheme's own p_k/(Omega_k
+/// rho_k^2) and the symmetric scheme's neighbour p_i/rho_i^2.
+inline EnergyForm energy_form(const Settings &s) {
+    if (s.energy) return *s.energy;
+    return s.scheme == Scheme::gradh ? EnergyForm::own : EnergyForm::neighbour;
+}
 
 std::string to_string(Scheme s);
 std::string to_string(ViscositySwitch s);

@@ -19,6 +19,11 @@ inline constexpr std::size_t light_threshold = 16384;
 /// particle at or above the median finds its force neighbours among its density candidates.
 inline constexpr Real gather_factor = 1.05;
 
+/// How the density loop finds rho and h: the h-rho solve with the summation density; the
+/// summation at given h (one fixed h); or given h with drho/dt of the continuity equation
+/// (rho is then the evolved one, left as it is).
+enum class DensityMode { adaptive, summation_at_h, continuity };
+
 /// Counters of the work done in the last step, for benchmarks.
 struct StepStats {
     std::size_t density_pairs = 0;

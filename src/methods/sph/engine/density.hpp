@@ -1,6 +1,7 @@
 #pragma once
 // Density by summation and the smoothing length: every real particle solves
-// rho_i(h_i) = m_i (eta/h_i)^D (Newton, bisection when Newton leaves the bracket), with the
+// rho_i(h_i) = m_i (eta/h_i)^D (Newton, bisection when Newton leaves the bracket), or sums once
+// at a given h (a fixed h, or h from the density of the continuity equation), with the
 // grad-h factor Omega (Springel & Hernquist, MNRAS 333 (2002) 649; Price, J. Comput. Phys. 231
 // (2012) 759), div v and |curl v| from the same sweep.  A gather: particle i writes only its
 // own entries, so the result does not depend on the number of threads.
@@ -30,16 +31,18 @@ public:
                  NeighbourCache<D, S> &cache, std::size_t n)
         : m_set(set), m_box(box), m_p(p), m_cache(cache), m_n(n), m_image(box) {}
 
-    /// Solves every real particle's h (capped at search_h) and density; the Verlet lists are
-    /// sized by the median h, h_cell.  Throws RunError when an h does not converge (naming the
-    /// step and time).
-    void run(Real search_h, Real h_cell, StepStats &stats, long step, Real time) {
+    /// Solves every real particle's h (capped at search_h) and density, or with a given h (mode
+    /// other than adaptive) sums once; the Verlet lists are sized by the median h, h_cell.
+    /// Throws RunError when an h does not converge (naming the step and time).
+    void run(DensityMode mode, Real search_h, Real h_cell, StepStats &stats, long step, Real time) {
+        m_mode = mode;
         const std::size_t total = m_p.x.size();
         m_p.rho.resize(total);
         m_p.omega.resize(total);
         m_p.divv.resize(m_n);
         m_p.curlv.resize(m_n);
         m_p.h.resize(total);
+        if (mode == DensityMode::continuity) m_p.drho.resize(m_n);
         m_cache.prepare(m_n);
         const bool usable = total == m_n && m_set.verlet_skin > 0;
         m_plan =
@@ -63,7 +66,8 @@ public:
 #pragma omp for schedule(dynamic, chunk)
             for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
                 const auto i = std::size_t(walk[ii]);
-                const Solution s = solve(i, thread, c);
+                const Solution s =
+                    mode == DensityMode::adaptive ? solve(i, thread, c) : sweep(i, thread, c);
                 pairs += s.pairs;
                 iterations += s.iterations;
                 if (!s.converged && s.h < search_h) {
@@ -143,6 +147,21 @@ private:
             h = h_new;
         }
         s.h = h;
+        return s;
+    }
+
+    /// The sums at particle i's given h, in one gather (as wide as the h-rho solve's, so that
+    /// the force loop finds its neighbours among the kept candidates).
+    Solution sweep(std::size_t i, std::size_t thread, Candidates<D> &c) const {
+        Solution s;
+        s.h = m_p.h[i];
+        s.gather_radius = K::support * std::min(gather_factor * s.h, m_search_h);
+        s.from_list = gather(i, thread, s.gather_radius, c);
+        s.sums = kernel_sums(c, s.h);
+        s.count = c.size();
+        s.pairs = s.sums.inside;
+        s.iterations = 1;
+        s.converged = true;
         return s;
     }
 
@@ -234,18 +253,25 @@ private:
         return s;
     }
 
-    /// Writes particle i's h, density, Omega, div v, |curl v| and its kept candidates.
+    /// Writes particle i's h, density (or drho/dt), Omega, div v, |curl v| and its kept
+    /// candidates.
     void store(std::size_t i, std::size_t thread, const Candidates<D> &c, const Solution &s) {
-        const Real h = s.h, rho_s = s.sums.rho;
+        const Real h = s.h;
         m_p.h[i] = h;
-        m_p.rho[i] = rho_s;
+        // sums.divv = -sum_j m_j (v_i - v_j) . grad W_ij = -drho_i/dt.
+        if (m_mode == DensityMode::continuity)
+            m_p.drho[i] = -s.sums.divv;
+        else
+            m_p.rho[i] = s.sums.rho;
+        const Real rho_s = m_p.rho[i];
         if (s.from_list)
             m_cache.keep_verlet(i, m_plan.max_disp);
         else
             m_cache.keep_candidates(i, thread, c, s.count, s.gather_radius);
         // Omega = 1 - (dh/drho) sum m_j dW/dh with dh/drho = -h/(D rho).
-        m_p.omega[i] =
-            m_set.scheme == Scheme::gradh ? 1 + h / (Real(D) * rho_s) * s.sums.dwdh : Real(1);
+        m_p.omega[i] = m_mode == DensityMode::adaptive && uses_omega(m_set)
+                           ? 1 + h / (Real(D) * rho_s) * s.sums.dwdh
+                           : Real(1);
         const Real norm_factor = 1 / (m_p.omega[i] * rho_s);
         m_p.divv[i] = s.sums.divv * norm_factor;
         m_p.curlv[i] = curl_norm<D>(s.sums.curl) * norm_factor;
@@ -259,6 +285,7 @@ private:
     MinimumImage<D> m_image;
     VerletPlan m_plan;
     Real m_search_h = 0;
+    DensityMode m_mode = DensityMode::adaptive;
 };
 
 } // namespace particula::sph::engine

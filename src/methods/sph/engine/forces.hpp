@@ -69,7 +69,6 @@ public:
         const auto n = static_cast<std::ptrdiff_t>(m_n);
         const std::uint32_t *walk = m_cache.walk();
         const int chunk = NeighbourCache<D, S>::pair_chunk(m_n);
-        const bool gradh = m_set.scheme == Scheme::gradh;
 #pragma omp parallel reduction(+ : pairs, queries) reduction(min : dt_min) if (m_n > parallel_threshold)
         {
             auto &c = m_cache.scratch(std::size_t(omp_get_thread_num()));
@@ -79,7 +78,7 @@ public:
                 queries += gather(i, c) ? 1u : 0u;
                 pairs += c.size();
                 const PairData<D> &di = m_pair[i];
-                const PairTotals<D> t = gradh ? pair_sums<true>(di, c) : pair_sums<false>(di, c);
+                const PairTotals<D> t = sums(di, c);
                 m_p.a[i] = t.acc;
                 m_p.de[i] = t.de;
                 m_p.vsig[i] = t.vsig_max;
@@ -172,9 +171,18 @@ private:
         return queried;
     }
 
+    /// The pair sums of the scheme and energy equation chosen, each a loop of its own.
+    PairTotals<D> sums(const PairData<D> &di, const Candidates<D> &c) const {
+        const bool own = energy_form(m_set) == EnergyForm::own;
+        if (m_set.scheme == Scheme::gradh)
+            return own ? pair_sums<true, true>(di, c) : pair_sums<true, false>(di, c);
+        return own ? pair_sums<false, true>(di, c) : pair_sums<false, false>(di, c);
+    }
+
     /// The pair terms of particle i over its neighbours c (index, x_i - x_j, r, 1/r).  One pass
-    /// without branches over arrays, so that it vectorises.
-    template <bool GradH>
+    /// without branches over arrays, so that it vectorises.  OwnEnergy: p dV work with the
+    /// particle's own p_i/rho_i^2, else with the neighbour's p_j/rho_j^2.
+    template <bool GradH, bool OwnEnergy>
     PairTotals<D> pair_sums(const PairData<D> &di, const Candidates<D> &c) const {
         const PairData<D> *pd = m_pair.data();
         const std::uint32_t *cj = c.j.data();
@@ -208,10 +216,16 @@ private:
             Real fp;
             if constexpr (GradH) {
                 fp = mj * (pi_term * gi + pj.pterm * gj);
-                de_press += mj * pi_term * gi * vdx;
+                if constexpr (OwnEnergy)
+                    de_press += mj * pi_term * gi * vdx;
+                else
+                    de_press += mj * pj.pterm * gj * vdx;
             } else {
                 fp = mj * (pi_term + pj.pterm) * gbar;
-                de_press += mj * pj.pterm * gbar * vdx;
+                if constexpr (OwnEnergy)
+                    de_press += mj * pi_term * gbar * vdx;
+                else
+                    de_press += mj * pj.pterm * gbar * vdx;
             }
             const Real inv_rhobar = 2 / (rhoi + pj.rho);
             // For receding pairs mu = 0 and the viscous terms vanish: no branch.

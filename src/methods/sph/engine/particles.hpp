@@ -53,26 +53,29 @@ struct Particles {
     Column<Real, sorted> divv_old;                      ///< div v of the last step
     Column<Vec<D>, sorted> v_half;                      ///< velocity at the half step
     Column<Real, sorted> e_half;                        ///< energy at the half step
-    Column<Real, ghost_after_density> rho;              ///< density by summation
-    Column<Real, ghost_after_density> omega;            ///< grad-h factor
-    Column<Real, ghost_after_density> p;                ///< pressure
-    Column<Real, ghost_after_density> c;                ///< sound speed
-    Column<Real, ghost_after_density> visc;             ///< alpha times Balsara factor
-    Column<Vec<D>, 0> a;                                ///< acceleration
-    Column<Real, 0> de;                                 ///< de/dt
-    Column<Real, 0> vsig;                               ///< largest signal velocity
-    Column<Real, 0> divv;                               ///< div v
-    Column<Real, 0> curlv;                              ///< |curl v|
-    Column<Real, 0> lapu;                               ///< |lap u| for the conductivity
+    Column<Real, sorted> rho_half;                      ///< density at the half step
+    /// Density: by summation, or carried from step to step by the continuity equation.
+    Column<Real, sorted | ghost_after_density> rho;
+    Column<Real, ghost_after_density> omega; ///< grad-h factor
+    Column<Real, ghost_after_density> p;     ///< pressure
+    Column<Real, ghost_after_density> c;     ///< sound speed
+    Column<Real, ghost_after_density> visc;  ///< alpha times Balsara factor
+    Column<Vec<D>, 0> a;                     ///< acceleration
+    Column<Real, 0> de;                      ///< de/dt
+    Column<Real, 0> drho;                    ///< drho/dt (continuity equation)
+    Column<Real, 0> vsig;                    ///< largest signal velocity
+    Column<Real, 0> divv;                    ///< div v
+    Column<Real, 0> curlv;                   ///< |curl v|
+    Column<Real, 0> lapu;                    ///< |lap u| for the conductivity
 
     /// Calls f(column) for every column above, in declaration order.
     template <class F>
     void for_each_column(F &&f) {
         f(x), f(v), f(m), f(e), f(h), f(id), f(alpha), f(alpha_u), f(divv_old), f(v_half),
-            f(e_half), f(rho), f(omega), f(p), f(c), f(visc), f(a), f(de), f(vsig), f(divv),
-            f(curlv), f(lapu);
+            f(e_half), f(rho_half), f(rho), f(omega), f(p), f(c), f(visc), f(a), f(de), f(drho),
+            f(vsig), f(divv), f(curlv), f(lapu);
     }
-    static constexpr std::size_t column_count = 22;
+    static constexpr std::size_t column_count = 24;
 };
 
 // Every member is a column and every column is in the list: a column added to the struct

@@ -77,9 +77,13 @@ public:
 private:
     void check_initial() const;
     void compute_forces();
+    /// How this step finds rho and h (see engine::DensityMode).
+    engine::DensityMode density_mode() const;
     /// Densities and h of every real particle, with as many passes of mirror particles as the
     /// growth of h asks; the particles are reordered by cell first when that is due.
-    void solve_density();
+    void solve_density(engine::DensityMode mode);
+    /// The given h of every real particle: the fixed one, or eta (m/rho)^(1/D).
+    void set_h();
     /// Pressure, sound speed and the viscosity parameter times the Balsara factor.
     void thermodynamics();
     void sort_by_cell();
@@ -99,6 +103,8 @@ private:
     Real m_dt_next = 0;
     long m_step = 0;
     bool m_sort_pending = true;
+    bool m_rho_evolved = false; ///< rho follows the continuity equation (after the first sum)
+    Real m_h_fixed = 0;
     StepStats m_stats;
 };
 
@@ -125,7 +131,20 @@ Solver<D, K, S>::Solver(InitialData<D> init, const Settings &settings)
                                                                           : m_set.alpha_min);
     m_p.divv_old.assign(m_n, 0);
     m_p.alpha_u.assign(m_n, m_set.conductivity_switch ? Real(0) : m_set.alpha_u);
-    compute_forces();
+    m_h_fixed = m_set.h_fixed;
+    if (m_set.smoothing == SmoothingLength::fixed && !(m_h_fixed > 0)) {
+        // The fixed h from the initial adaptive solve.
+        solve_density(engine::DensityMode::adaptive);
+        m_h_fixed = engine::median_h(m_p, m_n);
+    }
+    compute_forces(); // the first density by summation, also with the continuity equation
+    m_rho_evolved = m_set.density == Density::continuity;
+    if (m_rho_evolved) {
+        // drho/dt = -rho div v of the first sum.
+        m_p.drho.resize(m_n);
+        for (std::size_t i = 0; i < m_n; ++i)
+            m_p.drho[i] = -m_p.rho[i] * m_p.omega[i] * m_p.divv[i];
+    }
     if (m_set.viscosity_switch == ViscositySwitch::cullen_dehnen)
         m_p.divv_old.assign(m_p.divv.begin(), m_p.divv.end());
     check_finite();
@@ -187,11 +206,16 @@ Real Solver<D, K, S>::step(Real t_stop) {
     const Real dt = engine::step_length(m_t, t_stop, m_dt_next, m_set.dt_max);
     const bool evolve_e = m_eos.evolves_energy();
     engine::kick_drift(m_p, m_n, dt, evolve_e, m_boundaries);
+    if (m_rho_evolved) engine::predict_density(m_p, m_n, dt);
     m_t = (m_t + dt >= t_stop) ? t_stop : m_t + dt;
     ++m_step;
     if (m_set.sort_every > 0 && m_step % m_set.sort_every == 0) m_sort_pending = true;
     compute_forces();
     engine::kick(m_p, m_n, dt, evolve_e);
+    if (m_rho_evolved) {
+        engine::kick_density(m_p, m_n, dt);
+        set_h(); // h of the closing density (the forces used the predicted one)
+    }
     engine::update_switches<D, K>(m_set, m_p, m_n, dt);
     check_finite();
     return dt;
@@ -202,7 +226,7 @@ void Solver<D, K, S>::compute_forces() {
     m_stats.ghost_passes = 0;
     m_stats.search_seconds = m_stats.density_seconds = m_stats.force_seconds = 0;
     m_stats.lists_rebuilt = m_stats.lists_reused = false;
-    solve_density();
+    solve_density(density_mode());
     thermodynamics();
     engine::copy_to_ghosts<engine::ghost_after_density>(m_p, m_n, m_source);
     engine::ForceLoop<D, K, S> forces(m_set, m_box, m_p, m_cache, m_pair, m_n);
@@ -211,10 +235,26 @@ void Solver<D, K, S>::compute_forces() {
 }
 
 template <int D, class K, class S>
-void Solver<D, K, S>::solve_density() {
+engine::DensityMode Solver<D, K, S>::density_mode() const {
+    if (m_rho_evolved) return engine::DensityMode::continuity;
+    if (m_set.smoothing == SmoothingLength::fixed) return engine::DensityMode::summation_at_h;
+    return engine::DensityMode::adaptive;
+}
+
+template <int D, class K, class S>
+void Solver<D, K, S>::set_h() {
+    const bool fixed = m_set.smoothing == SmoothingLength::fixed;
+    for (std::size_t i = 0; i < m_n; ++i)
+        m_p.h[i] =
+            fixed ? m_h_fixed : m_set.eta * std::pow(m_p.m[i] / m_p.rho[i], Real(1) / Real(D));
+}
+
+template <int D, class K, class S>
+void Solver<D, K, S>::solve_density(engine::DensityMode mode) {
     const Real support = K::support;
     const bool has_walls = m_boundaries.has_walls();
     engine::drop_ghosts(m_p, m_n);
+    if (mode != engine::DensityMode::adaptive) set_h();
     Real hmax = engine::max_h(m_p, m_n);
     // Cells sized for the bulk of the particles; the few with a much larger h (the hot bubble
     // of a blast) query more cells, and are found by the others through a second grid, so
@@ -241,7 +281,7 @@ void Solver<D, K, S>::solve_density() {
         }
         const double t_density = omp_get_wtime();
         engine::DensitySolve<D, K, S>(m_set, m_box, m_p, m_cache, m_n)
-            .run(search_h, h_cell, m_stats, m_step, m_t);
+            .run(mode, search_h, h_cell, m_stats, m_step, m_t);
         m_stats.density_seconds += omp_get_wtime() - t_density;
         ++m_stats.ghost_passes;
         const Real new_max = engine::max_h(m_p, m_n);

@@ -56,6 +56,25 @@ void kick_drift(Particles<D> &p, std::size_t n, Real dt, bool evolve_e,
     }
 }
 
+/// With the continuity equation: rho to the half step and predicted at the end of the step
+/// (as e is), from the last drho/dt.
+template <int D>
+void predict_density(Particles<D> &p, std::size_t n, Real dt) {
+    const Real half = Real(0.5) * dt;
+    p.rho_half.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        p.rho_half[i] = p.rho[i] + half * p.drho[i];
+        p.rho[i] = p.rho_half[i] + half * p.drho[i];
+    }
+}
+
+/// The closing kick of rho with the new drho/dt.
+template <int D>
+void kick_density(Particles<D> &p, std::size_t n, Real dt) {
+    const Real half = Real(0.5) * dt;
+    for (std::size_t i = 0; i < n; ++i) p.rho[i] = p.rho_half[i] + half * p.drho[i];
+}
+
 /// The closing kick from the half step with the new accelerations and energy rates.
 template <int D>
 void kick(Particles<D> &p, std::size_t n, Real dt, bool evolve_e) {
