@@ -115,9 +115,10 @@ TEST(SphSod, LectureSchemeConvergesToo) {
 
 namespace {
 
-/// The observed order of L1(rho) over two doublings from n = 100.
-Real observed_order(const Settings &s, Contrast contrast, const char *label) {
-    const SodResult a = run_sod(100, s, 0.2, contrast), b = run_sod(400, s, 0.2, contrast);
+/// The observed order of L1(rho) over two doublings, n = 100 with `coarse`, 400 with `fine`.
+Real observed_order(const Settings &coarse, const Settings &fine, Contrast contrast,
+                    const char *label) {
+    const SodResult a = run_sod(100, coarse, 0.2, contrast), b = run_sod(400, fine, 0.2, contrast);
     const Real order = std::log(a.l1_rho / b.l1_rho) / std::log(4.0);
     fmt::print("{}: L1 rho {:.4e} -> {:.4e}, order {:.3f}\n", label, a.l1_rho, b.l1_rho, order);
     return order;
@@ -125,22 +126,30 @@ Real observed_order(const Settings &s, Contrast contrast, const char *label) {
 
 } // namespace
 
-TEST(SphSod, ContinuityDensityAndFixedHConverge) {
-    // Density by the continuity equation, and one fixed h (on one lattice, masses in the
-    // density ratio: with equal masses the right state has no neighbours at the left's h).
-    // The shock converges at first order; the contact, smeared by the conductivity's
-    // diffusion (coefficient ~ h v_sig), has a width ~ sqrt(h t) and an L1 error ~ h^(1/2):
-    // the observed order lies in [0.5, 1.5].
+TEST(SphSod, ContinuityDensityConverges) {
+    // Density by the continuity equation, h from it.  The shock converges at first order; the
+    // contact, smeared by the conductivity's diffusion (coefficient ~ h v_sig), has a width
+    // ~ sqrt(h t) and an L1 error ~ h^(1/2): the observed order lies in [0.5, 1.5].
     Settings s = sod_settings();
     s.eta = 1.0;
     s.density = Density::continuity;
-    const Real continuity = observed_order(s, Contrast::spacing, "continuity density");
-    EXPECT_GE(continuity, 0.5);
-    EXPECT_LE(continuity, 1.5);
-    Settings f = sod_settings();
-    f.eta = 2.0; // h = 2 dx: the rarefied left state (rho 0.43) keeps ~2 neighbours per side
-    f.smoothing = SmoothingLength::fixed;
-    const Real fixed = observed_order(f, Contrast::mass, "fixed h");
-    EXPECT_GE(fixed, 0.5);
-    EXPECT_LE(fixed, 1.5);
+    const Real order = observed_order(s, s, Contrast::spacing, "continuity density");
+    EXPECT_GE(order, 0.5);
+    EXPECT_LE(order, 1.5);
+}
+
+TEST(SphSod, FixedHConvergesWhenHShrinksSlowerThanTheSpacing) {
+    // One fixed h on one lattice (masses in the density ratio: with equal masses the right
+    // state has no neighbours at the left's h).  With h/dx fixed the error levels off (the
+    // kernel sums' zeroth-order error where the spacing changes against h, docs/methods/sph.md);
+    // with h ~ dx^(1/2) the neighbours grow in number and the smoothing error O(h) and the
+    // discretisation error O(dx/h) both fall as dx^(1/2): order in [0.4, 1.5].
+    Settings coarse = sod_settings();
+    coarse.smoothing = SmoothingLength::fixed;
+    coarse.h_fixed = 0.01; // 2 dx at n = 100
+    Settings fine = coarse;
+    fine.h_fixed = 0.005; // 4 dx at n = 400
+    const Real order = observed_order(coarse, fine, Contrast::mass, "fixed h ~ dx^(1/2)");
+    EXPECT_GE(order, 0.4);
+    EXPECT_LE(order, 1.5);
 }
