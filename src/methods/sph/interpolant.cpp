@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <utility>
 
 #include "particula/core/error.hpp"
 #include "particula/neighbours/cell_list.hpp"

@@ -2,6 +2,8 @@
 // fixed global h, and the two pressure terms of the energy equation.
 #include <algorithm>
 #include <cmath>
+#include <span>
+#include <vector>
 
 #include <gtest/gtest.h>
 
