@@ -124,7 +124,8 @@ TEST(SphInterpolant, ShepardFormReproducesConstantsEverywhereLinearsAtLatticePoi
 TEST(SphInterpolant, PlainFormIsExactOnlyWhereTheKernelSumsToOne) {
     // 1D cubic B-spline with h = dx: its translates sum to one and reproduce x, so the plain
     // interpolant reproduces linear fields at every point; with h = 1.2 dx the sum of the
-    // weights misses one by the lattice bias (about 2e-3), and so does a constant.
+    // weights misses one by the lattice bias (between -7.7e-4 and +1.8e-3 across a cell), and so
+    // does a constant.
     const auto cubic = kernels::kernel_kind<kernels::CubicSpline>;
     const auto pts = interior_points<1>(50, 7);
     for (Real ratio : {1.0, 1.2}) {
