@@ -10,6 +10,7 @@
 #include "particula/core/error_norms.hpp"
 #include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/interpolant.hpp"
+#include "particula/methods/sph/keys.hpp"
 #include "particula/methods/sph/simulation.hpp"
 #include "particula/neighbours/cell_list.hpp"
 
@@ -60,6 +61,9 @@ public:
         if constexpr (D == 1) s.curves.push_back({"interpolant", interpolant_curve()});
         const auto &set = m_solver.settings();
         s.scheme = {{"Formulation", to_string(set.scheme)},
+                    {"Density", density_names().name(set.density)},
+                    {"SmoothingLength", smoothing_length_names().name(set.smoothing)},
+                    {"EnergyEquation", energy_form_names().name(energy_form(set))},
                     {"Kernel", K::name},
                     {"Eta", fmt::format("{}", set.eta)},
                     {"Gamma", fmt::format("{}", set.gamma)},

@@ -102,6 +102,25 @@ TEST(SphFactory, BadInputIsAnInputError) {
         EXPECT_THROW(make(sod_text, {set}), InputError) << set;
 }
 
+TEST(SphFactory, VariantKeysReachTheSnapshotsSchemeAttributes) {
+    // "lecture" names the symmetric scheme, whose default energy form is the neighbour's.
+    auto sim = make(sod_text, {"sph.scheme=\"lecture\"", "sph.density=\"continuity\"",
+                               "sph.smoothing_length=\"fixed\""});
+    const Snapshot s = sim->snapshot();
+    auto attr = [&](const std::string &name) {
+        for (const auto &[k, v] : s.scheme)
+            if (k == name) return v;
+        return std::string("missing");
+    };
+    EXPECT_EQ(attr("Formulation"), "monaghan_1992");
+    EXPECT_EQ(attr("Density"), "continuity");
+    EXPECT_EQ(attr("SmoothingLength"), "fixed");
+    EXPECT_EQ(attr("EnergyEquation"), "neighbour");
+    EXPECT_THROW(make(sod_text, {"sph.density=\"sph\""}), InputError);
+    EXPECT_THROW(make(sod_text, {"sph.h_fixed=-1.0", "sph.smoothing_length=\"fixed\""}),
+                 InputError);
+}
+
 TEST(SphFactory, KelvinHelmholtzSmoothRampIsInPressureBalance) {
     // initial.smoothing = L: McNally et al.'s (2012) exponential ramps, built by stretching the
     // lattices along y.  The masses are those of the sharp set-up (total 1 x 0.5 + 2 x 0.5), and
