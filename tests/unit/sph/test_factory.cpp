@@ -53,9 +53,12 @@ TEST(SphFactory, SodFromCaseKeys) {
                            {"Pressures", "p"},
                            {"SmoothingLengths", "h"}})
         EXPECT_TRUE(has_field(s, h5, csv)) << h5;
-    ASSERT_EQ(s.curves.size(), 1u);
+    ASSERT_EQ(s.curves.size(), 2u); // in 1D the SPH interpolant too
     EXPECT_EQ(s.curves[0].name, "exact");
     EXPECT_EQ(s.curves[0].table.names, (std::vector<std::string>{"x", "rho", "vx", "p", "e"}));
+    EXPECT_EQ(s.curves[1].name, "interpolant");
+    EXPECT_EQ(s.curves[1].table.names, s.curves[0].table.names);
+    EXPECT_EQ(s.curves[1].table.rows(), 4 * s.size() + 1);
     const auto errs = sim->errors();
     ASSERT_EQ(errs.size(), 4u);
     for (const auto &f : errs) {
@@ -97,6 +100,25 @@ TEST(SphFactory, BadInputIsAnInputError) {
           "initial.left.rho=-1.0", "initial.right.p=-0.5", "initial.x0=3.0",
           "sph.viscosity.switch=\"magic\"", "domain.dimension=4", "initial.kind=\"gresho\""})
         EXPECT_THROW(make(sod_text, {set}), InputError) << set;
+}
+
+TEST(SphFactory, VariantKeysReachTheSnapshotsSchemeAttributes) {
+    // "lecture" names the symmetric scheme, whose default energy form is the neighbour's.
+    auto sim = make(sod_text, {"sph.scheme=\"lecture\"", "sph.density=\"continuity\"",
+                               "sph.smoothing_length=\"fixed\""});
+    const Snapshot s = sim->snapshot();
+    auto attr = [&](const std::string &name) {
+        for (const auto &[k, v] : s.scheme)
+            if (k == name) return v;
+        return std::string("missing");
+    };
+    EXPECT_EQ(attr("Formulation"), "monaghan_1992");
+    EXPECT_EQ(attr("Density"), "continuity");
+    EXPECT_EQ(attr("SmoothingLength"), "fixed");
+    EXPECT_EQ(attr("EnergyEquation"), "neighbour");
+    EXPECT_THROW(make(sod_text, {"sph.density=\"sph\""}), InputError);
+    EXPECT_THROW(make(sod_text, {"sph.h_fixed=-1.0", "sph.smoothing_length=\"fixed\""}),
+                 InputError);
 }
 
 TEST(SphFactory, KelvinHelmholtzSmoothRampIsInPressureBalance) {
