@@ -406,7 +406,13 @@ std::vector<Real> Config::reals(std::string_view key, std::optional<std::vector<
     }
     std::vector<Real> out;
     if (v->is_array()) {
-        for (const auto &item : v->as_array()) out.push_back(to_real(*this, key, item));
+        for (const auto &item : v->as_array()) {
+            if (item.is_array()) { // a list of rows ([[x0, u0], [x1, u1]]) reads row by row
+                for (const auto &e : item.as_array()) out.push_back(to_real(*this, key, e));
+            } else {
+                out.push_back(to_real(*this, key, item));
+            }
+        }
     } else {
         out.push_back(to_real(*this, key, *v)); // a single number is a list of one
     }

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -79,8 +83,16 @@ const io::KeyTable &scalar_problem_keys() {
                      .doc("inflow value at the right end")
                      .used_when("domain.periodic", {"false"})
                      .used_when("domain.right", {"inflow"}),
-                 Key::choice("initial.kind", {"expression", "riemann"}, "expression")
-                     .doc("initial data: an expression u0(x), or a Riemann problem"),
+                 Key::choice("initial.kind", {"expression", "riemann", "piecewise_linear"},
+                             "expression")
+                     .doc("initial data: an expression u0(x), a Riemann problem, or "
+                          "piecewise-linear data through initial.points"),
+                 Key::reals("initial.points", std::nullopt)
+                     .doc("vertices [[x0, u0], [x1, u1], ...] with x increasing inside the "
+                          "domain (two at one x: a jump; constant beyond the first and last; "
+                          "a flat list x0, u0, x1, u1, ... reads the same)")
+                     .used_when("initial.kind", {"piecewise_linear"})
+                     .example_value(std::vector<Real>{0, 0, 0.5, 1, 1, 0}),
                  Key::expression("initial.u", {"x"}, std::nullopt)
                      .doc("u0(x)")
                      .used_when("initial.kind", {"expression"})
@@ -166,6 +178,40 @@ void read_expression_data(io::KeyReader &r, ScalarProblem &p, std::function<Real
     }
 }
 
+void read_piecewise_data(io::KeyReader &r, ScalarProblem &p, std::function<Real(Real)> wrap) {
+    const std::vector<Real> v = r.reals("initial.points");
+    if (v.size() % 2 != 0 || v.size() < 4)
+        r.fail("initial.points", "needs two points [x, u] or more");
+    std::vector<std::pair<Real, Real>> pts;
+    for (std::size_t k = 0; k < v.size(); k += 2) {
+        const Real x = v[k], u = v[k + 1];
+        if (!(x >= p.xmin && x <= p.xmax))
+            r.fail("initial.points",
+                   fmt::format("point x = {} is not inside [{}, {}]", x, p.xmin, p.xmax));
+        if (!pts.empty() && x < pts.back().first)
+            r.fail("initial.points",
+                   fmt::format("x must increase: {} after {}", x, pts.back().first));
+        if (pts.size() >= 2 && pts[pts.size() - 2].first == x)
+            r.fail("initial.points", fmt::format("three points at x = {}", x));
+        pts.emplace_back(x, u);
+    }
+    if (pts.front().first > p.xmin) pts.insert(pts.begin(), {p.xmin, pts.front().second});
+    if (pts.back().first < p.xmax) pts.emplace_back(p.xmax, pts.back().second);
+    p.u_min = p.u_max = pts.front().second;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+        p.u_min = std::min(p.u_min, pts[k].second);
+        p.u_max = std::max(p.u_max, pts[k].second);
+        const Real x = pts[k].first;
+        if (x <= p.xmin || x >= p.xmax) continue;
+        if (k + 1 < pts.size() && pts[k + 1].first == x)
+            p.jumps.push_back(x);
+        else if (pts[k - 1].first != x)
+            p.kinks.push_back(x);
+    }
+    p.points = pts;
+    p.u0 = [pts, wrap](Real x) { return exact::piecewise_linear_value(pts, wrap(x)); };
+}
+
 void read_exact(io::KeyReader &r, ScalarProblem &p, bool riemann) {
     const std::string ex = r.choice("exact.kind");
     const bool inflow = p.left == ScalarBoundary::inflow || p.right == ScalarBoundary::inflow;
@@ -173,16 +219,21 @@ void read_exact(io::KeyReader &r, ScalarProblem &p, bool riemann) {
         p.riemann.emplace(p.flux, p.u0(p.xmin), p.u0(p.xmax), p.jumps.front());
     } else if (ex == "riemann") {
         r.fail("exact.kind", "\"riemann\" needs initial.kind = \"riemann\"");
-    } else if ((ex == "auto" || ex == "lax_oleinik") && !riemann && p.jumps.empty() && !inflow) {
+    } else if ((ex == "auto" || ex == "lax_oleinik") && !riemann &&
+               (p.jumps.empty() || !p.points.empty()) && !inflow) {
         const flux::Curvature c = p.flux.curvature(p.u_min, p.u_max);
-        if (c == flux::Curvature::convex || c == flux::Curvature::concave)
+        if (c != flux::Curvature::convex && c != flux::Curvature::concave) {
+            if (ex == "lax_oleinik")
+                r.fail("exact.kind", "\"lax_oleinik\" needs a flux convex or concave on the data");
+        } else if (!p.points.empty()) {
+            p.lax_oleinik = exact::ScalarHopf::piecewise_linear(p.flux, p.points, p.periodic());
+        } else {
             p.lax_oleinik.emplace(p.flux, p.u0, p.u_min, p.u_max, p.periodic() ? p.length() : 0,
-                                  p.xmin);
-        else if (ex == "lax_oleinik")
-            r.fail("exact.kind", "\"lax_oleinik\" needs a flux convex or concave on the data");
+                                  p.xmin, p.xmax);
+        }
     } else if (ex == "lax_oleinik") {
         r.fail("exact.kind",
-               "\"lax_oleinik\" needs initial data given by an expression without jumps");
+               "\"lax_oleinik\" needs initial data without jumps or piecewise linear");
     }
 }
 
@@ -197,8 +248,11 @@ exact::ScalarProblem read_scalar_problem(io::Config &cfg) {
     auto wrap = [periodic, xmin, L](Real x) {
         return periodic ? xmin + (x - xmin - L * std::floor((x - xmin) / L)) : x;
     };
-    const bool riemann = r.choice("initial.kind") == "riemann";
-    if (riemann) {
+    const std::string kind = r.choice("initial.kind");
+    const bool riemann = kind == "riemann";
+    if (kind == "piecewise_linear") {
+        read_piecewise_data(r, p, wrap);
+    } else if (riemann) {
         const Real ul = r.real("initial.left");
         const Real ur = r.real("initial.right");
         const Real x0 = r.real("initial.x0");

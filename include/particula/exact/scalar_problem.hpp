@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "particula/core/types.hpp"
@@ -25,7 +26,10 @@ struct ScalarProblem {
     Real left_value = 0, right_value = 0;
     std::function<Real(Real)> u0; ///< initial data (periodic: wrapped into [xmin, xmax))
     std::vector<Real> jumps;      ///< sorted discontinuities of u0
-    Real u_min = 0, u_max = 0;    ///< range of u0 (sampled, with the jump limits)
+    /// Piecewise-linear data: the vertices (x, u), sorted, two at one x for a jump; empty else.
+    std::vector<std::pair<Real, Real>> points;
+    std::vector<Real> kinks;   ///< vertices that are not jumps (particles are placed there)
+    Real u_min = 0, u_max = 0; ///< range of u0 (sampled, with the jump limits)
     std::optional<ScalarRiemann> riemann;
     std::optional<ScalarHopf> lax_oleinik;
 

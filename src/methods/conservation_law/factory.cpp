@@ -30,13 +30,13 @@ std::unique_ptr<Simulation> make_conservation_law(io::Config &cfg) {
         problem.riemann.reset();
         problem.lax_oleinik.reset();
     }
-    if (s.shocks == ShockTreatment::track) {
+    if (s.shocks == ShockTreatment::envelope) {
         const flux::Curvature c = problem.flux.curvature(problem.u_min, problem.u_max);
         if (c != flux::Curvature::convex && c != flux::Curvature::concave)
             r.fail("conservation_law.shocks",
-                   fmt::format("\"track\" needs a flux convex or concave on the data range "
+                   fmt::format("\"{}\" needs a flux convex or concave on the data range "
                                "[{}, {}]; use \"merge\"",
-                               problem.u_min, problem.u_max));
+                               shock_names().name(s.shocks), problem.u_min, problem.u_max));
     }
     try {
         return std::make_unique<ConservationLawSimulation>(std::move(problem), s, count);

@@ -5,8 +5,10 @@
 namespace particula::conservation_law {
 
 const io::EnumNames<ShockTreatment> &shock_names() {
+    // "track" is the envelope treatment's former name, still accepted.
     static const io::EnumNames<ShockTreatment> names{{ShockTreatment::merge, "merge"},
-                                                     {ShockTreatment::track, "track"}};
+                                                     {ShockTreatment::envelope, "envelope"},
+                                                     {ShockTreatment::envelope, "track"}};
     return names;
 }
 
@@ -21,8 +23,9 @@ const io::KeyTable &keys() {
                 .doc("particles; the initial spacing is h = (xmax - xmin)/count")
                 .example_value(std::int64_t(200)),
             Key::choice("conservation_law.shocks", shock_names(), d.shocks)
-                .doc("shocks: merge colliding particles, or track them as shock particles "
-                     "(flux convex or concave on the data)"),
+                .doc("shocks: merge colliding particles; envelope (alias track): let them pass "
+                     "and take the Lax-Oleinik envelope of the folded chain (flux convex or "
+                     "concave on the data)"),
             // Remark 12 of the paper: h < d_max < 2h keeps the particle count about constant.
             Key::real("conservation_law.d_max", Real(4) / 3, Bounds{1, 2, true, false})
                 .doc("insertion distance in units of h"),

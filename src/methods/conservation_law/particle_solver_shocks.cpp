@@ -17,7 +17,7 @@ void ParticleSolver::schedule_collision(std::size_t i, std::size_t j, Real gap0)
         m_queue.push({std::max(t, m_t), EventKind::collision, i, j, m_version[i], m_version[j]});
         return;
     }
-    case ShockTreatment::track:
+    case ShockTreatment::envelope:
         return; // the particles pass each other
     }
 }
@@ -27,7 +27,7 @@ void ParticleSolver::collide(std::size_t i) {
     case ShockTreatment::merge:
         merge(i);
         return;
-    case ShockTreatment::track:
+    case ShockTreatment::envelope:
         break; // never scheduled
     }
     PARTICULA_ASSERT(false);
@@ -37,7 +37,7 @@ std::vector<Node> ParticleSolver::located_solution() const {
     switch (m_settings.shocks) {
     case ShockTreatment::merge:
         return merge_reconstruction();
-    case ShockTreatment::track:
+    case ShockTreatment::envelope:
         break;
     }
     return track_reconstruction();
@@ -51,7 +51,7 @@ std::vector<Real> ParticleSolver::shock_flags(const std::vector<std::size_t> &or
         for (const std::size_t i : order) flags.push_back(Real(m_shock[i]));
         return flags;
     }
-    case ShockTreatment::track:
+    case ShockTreatment::envelope:
         break;
     }
     return hidden_flags(order);

@@ -10,6 +10,7 @@
 #include "particula/core/error.hpp"
 #include "particula/core/error_norms.hpp"
 #include "particula/core/quadrature.hpp"
+#include "particula/methods/conservation_law/keys.hpp"
 
 namespace particula::conservation_law {
 
@@ -52,27 +53,33 @@ void initial_particles(const exact::ScalarProblem &p, std::size_t count, std::ve
     u.clear();
     const Real h = p.length() / Real(count);
     const std::size_t n = p.periodic() ? count : count + 1;
-    std::size_t next_jump = 0;
+    // Jumps (two particles, the limits) and kinks of piecewise-linear data (one particle) get
+    // particles of their own; the regular ones too close to them are left out.
+    std::vector<std::pair<Real, bool>> marks;
+    for (Real j : p.jumps) marks.emplace_back(j, true);
+    for (Real k : p.kinks) marks.emplace_back(k, false);
+    std::sort(marks.begin(), marks.end());
+    std::size_t next = 0;
+    auto place_mark = [&] {
+        const auto [xm, jump] = marks[next++];
+        if (!jump) {
+            x.push_back(xm);
+            u.push_back(p.u0(xm));
+            return;
+        }
+        x.push_back(xm);
+        u.push_back(p.left_limit(xm));
+        x.push_back(xm);
+        u.push_back(p.right_limit(xm));
+    };
     for (std::size_t k = 0; k < n; ++k) {
         const Real xk = k + 1 == n && !p.periodic() ? p.xmax : p.xmin + Real(k) * h;
-        while (next_jump < p.jumps.size() && p.jumps[next_jump] <= xk + 1e-6 * h) {
-            const Real xj = p.jumps[next_jump++];
-            x.push_back(xj);
-            u.push_back(p.left_limit(xj));
-            x.push_back(xj);
-            u.push_back(p.right_limit(xj));
-        }
+        while (next < marks.size() && marks[next].first <= xk + 1e-6 * h) place_mark();
         if (!x.empty() && std::abs(xk - x.back()) <= 1e-6 * h) continue;
         x.push_back(xk);
         u.push_back(p.u0(xk));
     }
-    while (next_jump < p.jumps.size()) {
-        const Real xj = p.jumps[next_jump++];
-        x.push_back(xj);
-        u.push_back(p.left_limit(xj));
-        x.push_back(xj);
-        u.push_back(p.right_limit(xj));
-    }
+    while (next < marks.size()) place_mark();
 }
 
 FieldError solution_error(const flux::Flux &flux, const std::vector<Node> &nodes,
@@ -136,10 +143,9 @@ Snapshot ConservationLawSimulation::snapshot() const {
     s.ids = p.id;
     s.add(fields::conserved_values, p.u);
     s.add(fields::shock_flags, p.shock);
-    s.scheme = {
-        {"Method", "Farjoun-Seibold conservative particle method"},
-        {"Flux", f.name()},
-        {"Shocks", m_solver.settings().shocks == ShockTreatment::merge ? "merge" : "track"}};
+    s.scheme = {{"Method", "Farjoun-Seibold conservative particle method"},
+                {"Flux", f.name()},
+                {"Shocks", shock_names().name(m_solver.settings().shocks)}};
 
     const std::vector<Node> rec = m_solver.reconstruction();
     Curve interp{"interpolant", Table({"x", "u"})};

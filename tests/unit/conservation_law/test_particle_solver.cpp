@@ -121,7 +121,7 @@ Real variation(const std::vector<Node> &nodes) {
 // Sect. 3 of the paper: the method is TVD.  merge: the chain itself; track: the chain keeps its
 // values (overtaken particles are hidden), so the single-valued reconstruction is checked.
 TEST(ParticleSolver, TotalVariationNeverIncreases) {
-    for (const ShockTreatment shocks : {ShockTreatment::merge, ShockTreatment::track}) {
+    for (const ShockTreatment shocks : {ShockTreatment::merge, ShockTreatment::envelope}) {
         std::vector<Real> x, u;
         const int n = 100;
         for (int k = 0; k < n; ++k) {

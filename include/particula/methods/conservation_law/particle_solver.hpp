@@ -35,7 +35,7 @@
 
 namespace particula::conservation_law {
 
-enum class ShockTreatment { merge, track };
+enum class ShockTreatment { merge, envelope };
 enum class Boundary { periodic, outflow, inflow };
 
 struct SolverSettings {
