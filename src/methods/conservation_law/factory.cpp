@@ -30,7 +30,7 @@ std::unique_ptr<Simulation> make_conservation_law(io::Config &cfg) {
         problem.riemann.reset();
         problem.lax_oleinik.reset();
     }
-    if (s.shocks == ShockTreatment::envelope) {
+    if (s.shocks != ShockTreatment::merge) {
         const flux::Curvature c = problem.flux.curvature(problem.u_min, problem.u_max);
         if (c != flux::Curvature::convex && c != flux::Curvature::concave)
             r.fail("conservation_law.shocks",

@@ -22,11 +22,17 @@ std::size_t ParticleSolver::new_slot() {
         m_version.push_back(0);
         m_alive.push_back(0);
         m_shock.push_back(0);
+        m_kind.push_back(0);
+        m_sp.emplace_back();
+        m_sx.push_back(0);
+        m_sx_t.push_back(0);
+        m_sx_epoch.push_back(0);
         m_id.push_back(0);
     }
     m_next[i] = m_prev[i] = none;
     m_alive[i] = 1;
     m_shock[i] = 0;
+    m_kind[i] = 0;
     m_id[i] = m_next_id++;
     ++m_version[i];
     ++m_count;
@@ -93,7 +99,7 @@ Real ParticleSolver::chain_area() const {
     for (std::size_t i = m_head;;) {
         if (!has_next(i)) break;
         const std::size_t j = m_next[i];
-        s += (pos_next(i) - pos(i)) * f.average(m_u[i], m_u[j]);
+        s += (pos_next(i) - pos(i)) * f.average(u_right(i), u_left(j));
         i = j;
         if (i == m_head) break;
     }
@@ -105,7 +111,8 @@ Real ParticleSolver::total_variation() const {
     for (std::size_t i = m_head;;) {
         if (!has_next(i)) break;
         const std::size_t j = m_next[i];
-        s += std::abs(m_u[j] - m_u[i]);
+        s +=
+            std::abs(u_left(j) - u_right(i)) + (is_shock(j) ? std::abs(u_right(j) - u_left(j)) : 0);
         i = j;
         if (i == m_head) break;
     }
@@ -119,7 +126,11 @@ void ParticleSolver::chain(std::vector<Node> &nodes, std::vector<char> &flags) c
     std::vector<char> ring_flags;
     ring.reserve(m_count);
     for (std::size_t i = m_head;;) {
-        ring.push_back({pos(i), m_u[i]});
+        if (is_shock(i)) { // a jump: both states at the shock
+            ring.push_back({pos(i), u_left(i)});
+            ring_flags.push_back(1);
+        }
+        ring.push_back({pos(i), u_right(i)});
         ring_flags.push_back(m_shock[i]);
         i = m_next[i];
         if (i == none || i == m_head) break;

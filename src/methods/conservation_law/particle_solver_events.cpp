@@ -11,6 +11,7 @@ void ParticleSolver::schedule_pair(std::size_t i) {
     if (m_settings.source || !has_next(i)) return;
     const std::size_t j = m_next[i];
     if (j == i) return;
+    if (is_shock(i) || is_shock(j)) return schedule_shock_pair(i);
     const Real gap0 = m_X[j] + (wraps(i) ? period() : 0) - m_X[i];
     const Real ci = m_c[i], cj = m_c[j];
     if (ci > cj) {

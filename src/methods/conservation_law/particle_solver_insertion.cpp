@@ -7,6 +7,7 @@ namespace particula::conservation_law {
 
 void ParticleSolver::split(std::size_t i) {
     const std::size_t j = m_next[i];
+    if (is_shock(i) || is_shock(j)) return shock_split(i);
     const Real xi = pos(i), xj = pos_next(i);
     const Real ui = m_u[i], uj = m_u[j];
     // Midpoint in x, mean of f': a point of the interpolant (Sect. 3), so the solution, its

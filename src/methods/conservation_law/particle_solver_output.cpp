@@ -50,7 +50,7 @@ ParticleSolver::Particles ParticleSolver::particles() const {
             if (x >= m_settings.hi) x = m_settings.lo;
         }
         out.x.push_back(x);
-        out.u.push_back(m_u[i]);
+        out.u.push_back(is_shock(i) ? Real(0.5) * (u_left(i) + u_right(i)) : m_u[i]);
         out.shock.push_back(flags[r]);
         out.id.push_back(m_id[i]);
     }

@@ -12,12 +12,18 @@
 //  - merge (the 2009 paper): colliding particles are replaced by one particle whose value keeps
 //    the area over its two neighbours (eq. 16), marked as a shock particle; before output the
 //    shock is located by conserving the area over [x1, x3] with constant states (Sect. 5).
-//  - track: colliding particles pass each other and the chain becomes multivalued; the shocks
+//  - envelope (formerly track): colliding particles pass each other and the chain becomes
+//  multivalued; the shocks
 //    are the points where the Lax-Oleinik functional G(x) = int u dx along the chain (exactly the
 //    cumulative signed area) is crossed by a later branch, so each shock carries the left and
 //    right states of the neighbouring interpolants, moves with the Rankine-Hugoniot speed, hides
 //    (absorbs) the particles it overtakes, and shocks that meet become one.  Convex or concave
 //    flux only.
+//  - shock_particles: colliding particles become one shock particle carrying a left and a
+//    right state; it moves so that the area between its neighbours is exact (equivalently at
+//    the Rankine-Hugoniot speed of its states), absorbs the particles that reach it, merges with
+//    a shock particle it meets, and turns ordinary when its jump vanishes (particle_solver_
+//    shock_particles.cpp).  Convex or concave flux only.
 // A flux with one inflection point u* on the data range (Buckley-Leverett; Sect. 6 of the
 // paper) is handled by inflection particles: a particle carrying u* sits between any two
 // neighbours on different sides of u*, so f is convex or concave on every interval.  A
@@ -35,7 +41,7 @@
 
 namespace particula::conservation_law {
 
-enum class ShockTreatment { merge, envelope };
+enum class ShockTreatment { merge, envelope, shock_particles };
 enum class Boundary { periodic, outflow, inflow };
 
 struct SolverSettings {
@@ -88,7 +94,8 @@ public:
     struct Particles {
         std::vector<Real> x; ///< periodic: wrapped into [lo, hi)
         std::vector<Real> u;
-        std::vector<Real> shock; ///< 1 for merged (merge) or overtaken (track) particles
+        std::vector<Real> shock; ///< 1 for merged (merge), overtaken (envelope) or shock particles
+        ///< (shock_particles: u is the mean of the two states)
         std::vector<ParticleId> id;
     };
     /// The particles in chain order.
@@ -133,7 +140,7 @@ private:
 
     bool periodic() const { return m_settings.left == Boundary::periodic; }
     Real period() const { return m_settings.hi - m_settings.lo; }
-    Real pos(std::size_t i) const { return m_X[i] + m_c[i] * m_t; }
+    Real pos(std::size_t i) const { return is_shock(i) ? shock_x(i) : m_X[i] + m_c[i] * m_t; }
     bool wraps(std::size_t i) const { return periodic() && m_next[i] == m_head; }
     /// Position of next(i) (prev(i)) in the frame of i.
     Real pos_next(std::size_t i) const { return pos(m_next[i]) + (wraps(i) ? period() : 0); }
@@ -144,6 +151,43 @@ private:
     bool has_prev(std::size_t i) const { return m_prev[i] != none; }
     bool is_inflection(std::size_t i) const { return m_has_inflection && m_u[i] == m_ustar; }
 
+    // Shock particles (particle_solver_shock_particles.cpp).  A shock particle S keeps the
+    // characteristics of the last particles it absorbed on either side (its ghosts, beyond the
+    // shock); left of S the solution is the interpolant between the left end (the left
+    // neighbour, or its right ghost if that is a shock) and the left ghost, and alike on the
+    // right.  Its position x solves W(x) = w0 + rate (t - t0), W(x) the area of the left
+    // interpolant over [x, ghost] plus that of the right one over [ghost, x]: the area between
+    // its neighbours is then exact (rate = F(left ghost) - F(right ghost), F = u f' - f).
+    struct Characteristic {
+        Real X = 0, u = 0, c = 0;
+        Real at(Real t) const { return X + c * t; }
+    };
+    struct ShockParticle {
+        Characteristic left, right;
+        Real w0 = 0, t0 = 0, rate = 0;
+        Real target(Real t) const { return w0 + rate * (t - t0); }
+    };
+    bool is_shock(std::size_t i) const { return m_kind[i] != 0; }
+    Characteristic characteristic(std::size_t i) const { return {m_X[i], m_u[i], m_c[i]}; }
+    /// The ends of S's interpolants, in S's frame (a shock neighbour lends its ghost).
+    Characteristic left_end(std::size_t i) const;
+    Characteristic right_end(std::size_t i) const;
+    Real shock_area(std::size_t i, Real x, Real t) const; ///< W(x) at time t
+    Real shock_position(std::size_t i, Real t) const;
+    Real shock_x(std::size_t i) const; ///< at the current time, cached
+    Real pos_at(std::size_t i, Real t) const {
+        return is_shock(i) ? shock_position(i, t) : m_X[i] + m_c[i] * t;
+    }
+    Real u_left(std::size_t i) const;  ///< the state left of i (its value if ordinary)
+    Real u_right(std::size_t i) const; ///< the state right of i
+    void schedule_shock_pair(std::size_t i);
+    void shock_collide(std::size_t i);
+    void shock_split(std::size_t i);
+    void create_shock(std::size_t i);
+    void absorb(std::size_t i); ///< the pair (i, next(i)) with one ordinary particle
+    void merge_shocks(std::size_t i);
+    void settle_shock(std::size_t i); ///< reschedule around i; ordinary again if no jump left
+
     // Setup (particle_solver.cpp): the flux on the data range, inflection particles, the chain.
     flux::Curvature add_inflection_particles(std::vector<Real> &xs, std::vector<Real> &us,
                                              Real umin, Real umax);
@@ -152,7 +196,10 @@ private:
     // Storage and links (particle_solver_chain.cpp).
     std::size_t new_slot();
     void set_state(std::size_t i, Real x, Real u);
-    void touch(std::size_t i) { ++m_version[i]; }
+    void touch(std::size_t i) {
+        ++m_version[i];
+        ++m_epoch;
+    }
     void erase(std::size_t i);
     std::size_t insert_after(std::size_t i, Real x, Real u);
     std::size_t insert_first(Real x, Real u); ///< a new head
@@ -212,6 +259,11 @@ private:
     std::vector<std::size_t> m_next, m_prev;
     std::vector<std::uint64_t> m_version;
     std::vector<char> m_alive, m_shock;
+    std::vector<char> m_kind; ///< 1 for a shock particle (shock_particles)
+    std::vector<ShockParticle> m_sp;
+    mutable std::vector<Real> m_sx, m_sx_t; ///< cached shock positions and their times
+    mutable std::vector<std::uint64_t> m_sx_epoch;
+    std::uint64_t m_epoch = 0; ///< changes with every change of the chain
     std::vector<ParticleId> m_id;
     std::vector<std::size_t> m_free;
     std::size_t m_head = none, m_tail = none, m_count = 0;
