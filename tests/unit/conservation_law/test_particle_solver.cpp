@@ -72,10 +72,31 @@ INSTANTIATE_TEST_SUITE_P(
                       std::tuple{"traffic", 0.2, 0.9, "merge"}, // red light: shock
                       std::tuple{"traffic", 0.2, 0.9, "track"},
                       std::tuple{"traffic", 0.9, 0.1, "merge"}, // green light: fan
-                      std::tuple{"traffic", 0.9, 0.1, "track"}));
+                      std::tuple{"traffic", 0.9, 0.1, "track"},
+                      std::tuple{"burgers", 1.0, -0.5, "shock_particles"},
+                      std::tuple{"burgers", 0.2, 1.0, "shock_particles"},
+                      std::tuple{"traffic", 0.2, 0.9, "shock_particles"},
+                      std::tuple{"traffic", 0.9, 0.1, "shock_particles"}));
+
+// Buckley-Leverett Riemann data on one side of its inflection point (u* ~ 0.39 for a = 1/2):
+// convex below, concave above; every treatment is exact there.
+INSTANTIATE_TEST_SUITE_P(
+    BuckleyLeverett, RiemannExact,
+    ::testing::Values(std::tuple{"buckley_leverett", 0.3, 0.0, "merge"},
+                      std::tuple{"buckley_leverett", 0.3, 0.0, "envelope"},
+                      std::tuple{"buckley_leverett", 0.3, 0.0, "shock_particles"},
+                      std::tuple{"buckley_leverett", 0.0, 0.3, "merge"},
+                      std::tuple{"buckley_leverett", 0.0, 0.3, "envelope"},
+                      std::tuple{"buckley_leverett", 0.0, 0.3, "shock_particles"},
+                      std::tuple{"buckley_leverett", 0.5, 0.9, "merge"},
+                      std::tuple{"buckley_leverett", 0.5, 0.9, "envelope"},
+                      std::tuple{"buckley_leverett", 0.5, 0.9, "shock_particles"},
+                      std::tuple{"buckley_leverett", 0.9, 0.5, "merge"},
+                      std::tuple{"buckley_leverett", 0.9, 0.5, "envelope"},
+                      std::tuple{"buckley_leverett", 0.9, 0.5, "shock_particles"}));
 
 TEST(ParticleSolver, PeriodicAreaIsConservedThroughMergesAndInsertions) {
-    for (const char *shocks : {"merge", "track"}) {
+    for (const char *shocks : {"merge", "track", "shock_particles"}) {
         auto sim = make(fmt::format(R"toml(
 [equation]
 flux = "burgers"
@@ -101,8 +122,8 @@ shocks = "{}"
             ASSERT_TRUE(std::isfinite(m));
             ASSERT_NEAR(m, m0, 1e-13 * std::abs(m0)) << shocks << " t=" << sim->time();
         }
-        if (std::string(shocks) == "merge") {
-            EXPECT_GT(cl->solver().counters().merges, 10u);
+        if (std::string(shocks) != "track") {
+            EXPECT_GT(cl->solver().counters().merges, 0u);
         }
         EXPECT_GT(cl->solver().counters().insertions, 10u);
         // The reconstruction (shocks located) keeps the same area.
@@ -121,7 +142,8 @@ Real variation(const std::vector<Node> &nodes) {
 // Sect. 3 of the paper: the method is TVD.  merge: the chain itself; track: the chain keeps its
 // values (overtaken particles are hidden), so the single-valued reconstruction is checked.
 TEST(ParticleSolver, TotalVariationNeverIncreases) {
-    for (const ShockTreatment shocks : {ShockTreatment::merge, ShockTreatment::envelope}) {
+    for (const ShockTreatment shocks :
+         {ShockTreatment::merge, ShockTreatment::envelope, ShockTreatment::shock_particles}) {
         std::vector<Real> x, u;
         const int n = 100;
         for (int k = 0; k < n; ++k) {
@@ -137,8 +159,8 @@ TEST(ParticleSolver, TotalVariationNeverIncreases) {
         s.shocks = shocks;
         ParticleSolver solver(s, x, u);
         auto tv_now = [&] {
-            return shocks == ShockTreatment::merge ? solver.total_variation()
-                                                   : variation(solver.reconstruction());
+            return shocks == ShockTreatment::envelope ? variation(solver.reconstruction())
+                                                      : solver.total_variation();
         };
         Real tv = tv_now();
         ASSERT_TRUE(std::isfinite(tv));

@@ -52,8 +52,8 @@ Real fitted_order(const std::vector<int> &counts, const std::vector<Real> &error
 } // namespace
 
 // Farjoun & Seibold (2009), Fig. 6: O(h^2) at t = 10 with shock location.
-TEST(ConservationLawVerification, QuarticSecondOrderAfterShocksBothTreatments) {
-    for (const std::string shocks : {"merge", "track"}) {
+TEST(ConservationLawVerification, QuarticSecondOrderAfterShocksEveryTreatment) {
+    for (const std::string shocks : {"merge", "envelope", "shock_particles"}) {
         const std::vector<int> counts{400, 800, 1600};
         std::vector<Real> errors;
         for (int n : counts) {
@@ -66,7 +66,7 @@ TEST(ConservationLawVerification, QuarticSecondOrderAfterShocksBothTreatments) {
 }
 
 TEST(ConservationLawVerification, BurgersSineSecondOrderAfterBreaking) {
-    for (const std::string shocks : {"merge", "track"}) {
+    for (const std::string shocks : {"merge", "envelope", "shock_particles"}) {
         const std::vector<int> counts{200, 400, 800};
         std::vector<Real> errors;
         for (int n : counts) {
@@ -83,10 +83,10 @@ TEST(ConservationLawVerification, BurgersSineSecondOrderAfterBreaking) {
 TEST(ConservationLawVerification, AreaConservedInEveryCase) {
     for (const std::string name :
          {"burgers_shock", "burgers_rarefaction", "burgers_transonic", "burgers_sine",
-          "traffic_redlight", "quartic", "buckley_leverett"}) {
-        for (const std::string shocks : {"merge", "track"}) {
+          "traffic_redlight", "quartic", "buckley_leverett", "burgers_tent", "burgers_ramp"}) {
+        for (const std::string shocks : {"merge", "track", "shock_particles"}) {
             // Inflection particles (Sect. 6) exist for the merge treatment only.
-            if (name == "buckley_leverett" && shocks == "track") continue;
+            if (name == "buckley_leverett" && shocks != "merge") continue;
             auto sim = make(name, {"conservation_law.shocks=\"" + shocks + "\""});
             auto conserved = [&] { return sim->totals()[sim->totals().size() > 2 ? 1 : 0].second; };
             const Real a0 = conserved();

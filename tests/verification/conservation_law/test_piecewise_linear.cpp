@@ -9,6 +9,7 @@
 
 #include "particula/io/config.hpp"
 #include "particula/methods/conservation_law/factory.hpp"
+#include "particula/methods/conservation_law/simulation.hpp"
 
 using particula::Real;
 
@@ -49,12 +50,39 @@ Series run(const std::string &name, const std::string &shocks, int count) {
 } // namespace
 
 TEST(PiecewiseLinearExactness, TrackingIsExactOnTentAndRamp) {
-    for (const std::string name : {"burgers_tent", "burgers_ramp"}) {
-        const Series r = run(name, "envelope", 60);
-        for (std::size_t k = 0; k < r.l1.size(); ++k)
-            EXPECT_LE(r.l1[k], 1e-13) << name << " t = " << 0.25 * Real(k + 1);
-        EXPECT_LE(r.area_drift, 1e-13) << name;
+    for (const std::string shocks : {"envelope", "shock_particles"}) {
+        for (const std::string name : {"burgers_tent", "burgers_ramp"}) {
+            const Series r = run(name, shocks, 60);
+            for (std::size_t k = 0; k < r.l1.size(); ++k)
+                EXPECT_LE(r.l1[k], 1e-13) << name << " " << shocks << " t = " << 0.25 * Real(k + 1);
+            EXPECT_LE(r.area_drift, 1e-13) << name << " " << shocks;
+        }
     }
+}
+
+TEST(PiecewiseLinearExactness, TheTentsShockParticleSitsOnTheExactShock) {
+    // After the focus at t = 0.5 one shock particle carries the jump, at 0.5 + sqrt(t + 0.5);
+    // it has absorbed the falling side, so fewer particles remain than with the envelope.
+    auto sim = make("burgers_tent", {"conservation_law.shocks=\"shock_particles\""});
+    const auto *cl =
+        dynamic_cast<const particula::conservation_law::ConservationLawSimulation *>(sim.get());
+    ASSERT_NE(cl, nullptr);
+    for (Real t : {0.5 + 1e-9, 0.6, 1.0, 1.5, 2.0}) {
+        while (sim->time() < t) sim->step(t);
+        const auto p = cl->solver().particles();
+        std::vector<Real> shocks;
+        for (std::size_t k = 0; k < p.x.size(); ++k)
+            if (p.shock[k] == 1) shocks.push_back(p.x[k]);
+        ASSERT_EQ(shocks.size(), 1u) << t;
+        EXPECT_NEAR(shocks[0], 0.5 + std::sqrt(t + 0.5), 1e-12) << t;
+    }
+    auto envelope = make("burgers_tent", {"conservation_law.shocks=\"envelope\""});
+    while (envelope->time() < 2.0) envelope->step(2.0);
+    EXPECT_LT(
+        cl->solver().size() + 10,
+        dynamic_cast<const particula::conservation_law::ConservationLawSimulation &>(*envelope)
+            .solver()
+            .size());
 }
 
 TEST(PiecewiseLinearExactness, MergingKeepsTheAreaButNotTheExactSolution) {
