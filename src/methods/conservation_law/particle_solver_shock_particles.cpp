@@ -54,18 +54,33 @@ Real ParticleSolver::shock_position(std::size_t i, Real t) const {
     // sigma (W - target) decreases in x.
     const Real sigma = m_convex ? 1 : -1, goal = s.target(t);
     auto g = [&](Real x) { return sigma * (shock_area(i, x, t) - goal); };
-    if (g(lo0) <= 0) return lo0;
-    if (g(hi0) >= 0) return hi0;
-    Real lo = lo0, hi = hi0;
+    Real lo = lo0, hi = hi0, glo = g(lo0), ghi = g(hi0);
+    if (glo <= 0) return lo0;
+    if (ghi >= 0) return hi0;
+    // W is smooth and monotone: false position with the Illinois halving, to adjacent doubles.
+    int side = 0;
     for (int it = 0; it < 200; ++it) {
-        const Real m = Real(0.5) * (lo + hi);
+        Real m = lo + glo * (hi - lo) / (glo - ghi);
+        if (!(m > lo && m < hi)) m = Real(0.5) * (lo + hi);
         if (m <= lo || m >= hi) break;
-        if (g(m) > 0)
+        const Real gm = g(m);
+        if (gm == 0) return m;
+        if (gm > 0) {
             lo = m;
-        else
+            glo = gm;
+            if (side == 1) ghi *= Real(0.5);
+            side = 1;
+        } else {
             hi = m;
+            ghi = gm;
+            if (side == -1) glo *= Real(0.5);
+            side = -1;
+        }
+        if (hi - lo <=
+            4 * std::numeric_limits<Real>::epsilon() * std::max(std::abs(lo), std::abs(hi)))
+            break;
     }
-    return Real(0.5) * (lo + hi);
+    return std::abs(glo) < std::abs(ghi) ? lo : hi;
 }
 
 Real ParticleSolver::shock_x(std::size_t i) const {
