@@ -1,6 +1,6 @@
 // The convergence study of the quartic case: quartic flux at t = 10, six levels from the case's
-// particles.count (what `particula convergence quartic --levels 6` runs), both shock
-// treatments.  With shock location the method is second order (Farjoun & Seibold 2009, Fig. 6);
+// particles.count (what `particula convergence quartic --levels 6` runs), every shock
+// treatment.  With shock location the method is second order (Farjoun & Seibold 2009, Fig. 6);
 // the merge variant is not monotone from level to level, so the band 1.8 leaves room for that
 // scatter, on every doubling and on the least-squares order.
 #include <gtest/gtest.h>
@@ -29,10 +29,10 @@ Real l1_at(int count, const std::string &shocks) {
 
 } // namespace
 
-TEST(QuarticStudy, SixLevelsBothTreatments) {
+TEST(QuarticStudy, SixLevelsEveryTreatment) {
     auto base_cfg = particula::io::Config::from_file(quartic_file);
     const int base = int(base_cfg.integer("particles.count"));
-    for (const std::string shocks : {"merge", "track"}) {
+    for (const std::string shocks : {"merge", "envelope", "shock_particles"}) {
         std::vector<Real> lx, ly;
         for (int k = 0; k < 6; ++k) {
             const int n = base << k;
