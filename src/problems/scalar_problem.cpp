@@ -181,7 +181,8 @@ void read_expression_data(io::KeyReader &r, ScalarProblem &p, std::function<Real
 void read_piecewise_data(io::KeyReader &r, ScalarProblem &p, std::function<Real(Real)> wrap) {
     const std::vector<Real> v = r.reals("initial.points");
     if (v.size() % 2 != 0 || v.size() < 4)
-        r.fail("initial.points", "needs two points [x, u] or more");
+        r.fail("initial.points",
+               fmt::format("needs pairs [x, u], two or more (got {} numbers)", v.size()));
     std::vector<std::pair<Real, Real>> pts;
     for (std::size_t k = 0; k < v.size(); k += 2) {
         const Real x = v[k], u = v[k + 1];

@@ -93,3 +93,19 @@ TEST(PiecewiseLinearExactness, MergingKeepsTheAreaButNotTheExactSolution) {
     EXPECT_LE(r.area_drift, 1e-13);
     EXPECT_GT(r.l1.back(), 1e-6);
 }
+
+TEST(PiecewiseLinearExactness, PeriodicAndConcaveToo) {
+    // The tent on a ring (the shock runs round it) under Burgers and under the concave traffic
+    // flux, whose shocks have u_L < u_R: still exact for both tracking treatments.
+    for (const std::string flux : {"burgers", "traffic"}) {
+        for (const std::string shocks : {"envelope", "shock_particles"}) {
+            auto sim =
+                make("burgers_tent", {"equation.flux=\"" + flux + "\"", "domain.periodic=true",
+                                      "conservation_law.shocks=\"" + shocks + "\""});
+            const Real a0 = sim->totals().at(0).second;
+            while (sim->time() < 4) sim->step(4);
+            EXPECT_LE(sim->errors().at(0).l1, 1e-13) << flux << " " << shocks;
+            EXPECT_NEAR(sim->totals().at(0).second, a0, 1e-13) << flux << " " << shocks;
+        }
+    }
+}
