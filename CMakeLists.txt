@@ -41,6 +41,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(apps/particula)
+add_subdirectory(python)
 
 # The git revision, recorded in run.json and the snapshots, is read at every build, not at
 # configure time: cmake/git_revision.cmake rewrites the one source that holds it only when the

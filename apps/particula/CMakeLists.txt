@@ -8,4 +8,6 @@ set_target_properties(particula PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BIN
 # installed files there (<prefix>/bin/particula -> <prefix>/share/particula/...) first.
 install(TARGETS particula RUNTIME DESTINATION bin)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/cases/" DESTINATION share/particula/cases)
-install(DIRECTORY "${PROJECT_SOURCE_DIR}/python/" DESTINATION share/particula/python)
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/python/" DESTINATION share/particula/python
+        PATTERN "bindings" EXCLUDE PATTERN "particula" EXCLUDE PATTERN "tests" EXCLUDE
+        PATTERN "CMakeLists.txt" EXCLUDE)

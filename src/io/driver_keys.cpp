@@ -1,5 +1,6 @@
 // The driver's keys, common to every case (run::prepare reads them).
 #include "particula/io/keys.hpp"
+#include "particula/io/units.hpp"
 
 namespace particula::io {
 
@@ -44,6 +45,11 @@ const KeyTable &driver_keys() {
                                 -> std::optional<KeyValue> { return dimension(v) > 1; },
                             "false in 1D, true in 2D and 3D")
                 .doc("write snapshot_NNNN.vtu and snapshots.pvd"),
+            Key::choice("units.length", length_unit_names(), "dimensionless")
+                .doc("the unit of length of the case's numbers and outputs (all three units "
+                     "dimensionless or none)"),
+            Key::choice("units.mass", mass_unit_names(), "dimensionless").doc("the unit of mass"),
+            Key::choice("units.time", time_unit_names(), "dimensionless").doc("the unit of time"),
         });
     return table;
 }

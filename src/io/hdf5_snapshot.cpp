@@ -106,7 +106,7 @@ void attr_string(hid_t obj, const char *name, const std::string &value, const st
 /// only) and its dimensions in SWIFT's unit-exponent attributes.
 template <class T>
 void dataset(hid_t grp, const FieldDescriptor &field, const T *data, hsize_t rows, hsize_t cols,
-             const std::string &file) {
+             const UnitSystem &units, const std::string &file) {
     const std::string name(field.hdf5_name);
     const int rank = cols > 1 ? 2 : 1;
     const hsize_t dims[2] = {rows, cols};
@@ -133,13 +133,21 @@ void dataset(hid_t grp, const FieldDescriptor &field, const T *data, hsize_t row
     attr1(ds, "U_T exponent", 0.0f, file);
     attr1(ds, "a-scale exponent", 0.0f, file);
     attr1(ds, "h-scale exponent", 0.0f, file);
+    // As SWIFT writes them (no cosmology here, so the two factors are equal).
+    const double factor = units.cgs_factor(field.units);
+    attr1(ds, "Conversion factor to CGS (not including cosmological corrections)", factor, file);
+    attr1(ds, "Conversion factor to physical CGS (including cosmological corrections)", factor,
+          file);
+    attr_string(ds, "Expression for physical CGS units", units.cgs_expression(field.units), file);
 }
 
-void units(hid_t grp, const std::string &file) {
-    for (const char *name :
-         {"Unit mass in cgs (U_M)", "Unit length in cgs (U_L)", "Unit time in cgs (U_t)",
-          "Unit current in cgs (U_I)", "Unit temperature in cgs (U_T)"})
-        attr1(grp, name, 1.0, file);
+/// SWIFT's five units in cgs (exactly these five: swiftsimio reads every attribute of /Units).
+void write_units(hid_t grp, const UnitSystem &u, const std::string &file) {
+    attr1(grp, "Unit mass in cgs (U_M)", u.mass_cgs, file);
+    attr1(grp, "Unit length in cgs (U_L)", u.length_cgs, file);
+    attr1(grp, "Unit time in cgs (U_t)", u.time_cgs, file);
+    attr1(grp, "Unit current in cgs (U_I)", 1.0, file);
+    attr1(grp, "Unit temperature in cgs (U_T)", 1.0, file);
 }
 
 void write_header(hid_t h5, const Snapshot &s, const SnapshotInfo &info, const std::string &file) {
@@ -168,6 +176,8 @@ void write_header(hid_t h5, const Snapshot &s, const SnapshotInfo &info, const s
     attr1(header, "Flag_Entropy_ICs", 0, file);
     attr1(header, "Step", static_cast<std::int64_t>(s.step), file);
     attr_array(header, "BoxOrigin", s.box_lo.data(), 3, file);
+    // "dimensionless" (the /Units factors are then 1 by convention, not cm, g, s) or "m kg s".
+    attr_string(header, "UnitSystem", info.units.describe(), file);
 }
 
 /// The groups SWIFT's readers expect beside Header and PartType0, and the program's identity.
@@ -182,9 +192,9 @@ void write_metadata(hid_t h5, const Snapshot &s, const SnapshotInfo &info,
     }
     {
         Handle u = group(h5, "Units", file);
-        units(u, file);
+        write_units(u, info.units, file);
         Handle ic = group(h5, "InternalCodeUnits", file);
-        units(ic, file);
+        write_units(ic, info.units, file);
     }
     {
         Handle rp = group(h5, "RuntimePars", file);
@@ -214,7 +224,8 @@ void write_metadata(hid_t h5, const Snapshot &s, const SnapshotInfo &info,
     }
 }
 
-void write_particles(hid_t h5, const Snapshot &s, const std::string &file) {
+void write_particles(hid_t h5, const Snapshot &s, const UnitSystem &units,
+                     const std::string &file) {
     const auto n = static_cast<hsize_t>(s.size());
     Handle part = group(h5, "PartType0", file);
     // SWIFT's box is [0, BoxSize): positions are stored relative to Header/BoxOrigin, which
@@ -222,11 +233,12 @@ void write_particles(hid_t h5, const Snapshot &s, const std::string &file) {
     std::vector<std::array<Real, 3>> shifted(s.coordinates);
     for (auto &c : shifted)
         for (std::size_t a = 0; a < 3; ++a) c[a] -= s.box_lo[a];
-    dataset(part, fields::coordinates, shifted.empty() ? nullptr : shifted[0].data(), n, 3, file);
+    dataset(part, fields::coordinates, shifted.empty() ? nullptr : shifted[0].data(), n, 3, units,
+            file);
     if (!s.velocities.empty())
-        dataset(part, fields::velocities, s.velocities[0].data(), n, 3, file);
-    dataset(part, fields::particle_ids, s.ids.data(), n, 1, file);
-    for (const auto &f : s.fields) dataset(part, f, f.values.data(), n, 1, file);
+        dataset(part, fields::velocities, s.velocities[0].data(), n, 3, units, file);
+    dataset(part, fields::particle_ids, s.ids.data(), n, 1, units, file);
+    for (const auto &f : s.fields) dataset(part, f, f.values.data(), n, 1, units, file);
     // Singular aliases for yt 4.1's SPH field table.
     for (const auto &f : s.fields)
         if (!f.yt_alias.empty()) {
@@ -249,7 +261,7 @@ void write_file(const std::filesystem::path &path, const std::string &file, cons
               file + ": cannot create the file");
     write_header(h5, s, info, file);
     write_metadata(h5, s, info, file);
-    write_particles(h5, s, file);
+    write_particles(h5, s, info.units, file);
     check(H5Fflush(h5, H5F_SCOPE_GLOBAL), file + ": flush failed");
 }
 

@@ -62,10 +62,11 @@ bool is_run_output(const std::string &name) {
 
 RunDirectory::RunDirectory(fs::path dir, std::string case_name, std::string method,
                            std::string resolved_case, int threads,
-                           const std::vector<io::WriterFactory> &writers)
+                           const std::vector<io::WriterFactory> &writers, io::UnitSystem units)
     : m_dir(std::move(dir)), m_info{std::move(method),        std::move(case_name),
                                     std::move(resolved_case), version(),
-                                    git_revision(),           compiler()},
+                                    git_revision(),           compiler(),
+                                    std::move(units)},
       m_threads(threads), m_started(now_iso()) {
     fs::create_directories(m_dir);
     // A previous run's outputs would mix with this one's: remove them (only in a run directory).

@@ -53,6 +53,12 @@ PreparedRun prepare(io::Config config) {
     run.output_times = times;
     run.output_initial = keys.boolean("output.initial");
     run.diagnostics_every = keys.integer("output.diagnostics_every");
+    try {
+        run.units = io::make_unit_system(keys.choice("units.length"), keys.choice("units.mass"),
+                                         keys.choice("units.time"));
+    } catch (const InputError &e) {
+        cfg.fail(cfg.has("units.length") ? "units.length" : "units.mass", e.what());
+    }
     // The snapshot writers: HDF5 and the curves always, CSV and VTK as the case asks.
     run.writers = {io::make_hdf5_writer, io::make_curves_writer};
     if (keys.boolean("output.csv")) run.writers.push_back(io::make_csv_writer);
@@ -98,7 +104,7 @@ RunSummary execute(PreparedRun &run, const RunOptions &options) {
     std::optional<RunDirectory> dir;
     if (!options.output_dir.empty())
         dir.emplace(options.output_dir, run.config.name(), run.method, run.config.resolved_toml(),
-                    threads, run.writers);
+                    threads, run.writers, run.units);
 
     RunSummary summary;
     RunStatus status{"running", "", 0, sim.particle_count(), 0, sim.time()};
@@ -109,8 +115,15 @@ RunSummary execute(PreparedRun &run, const RunOptions &options) {
     auto output = [&] {
         OutputRecord rec{index, sim.time(), summary.steps, sim.totals(), sim.errors()};
         check_totals(rec.totals, sim.time(), summary.steps);
-        if (dir) {
+        if (options.on_snapshot) {
+            Snapshot s = sim.snapshot();
+            s.step = summary.steps;
+            options.on_snapshot(index, s);
+            if (dir) dir->write_snapshot(index, std::move(s), summary.steps);
+        } else if (dir) {
             dir->write_snapshot(index, sim.snapshot(), summary.steps);
+        }
+        if (dir) {
             dir->add_diagnostics(sim.time(), summary.steps, last_dt, sim.particle_count(),
                                  rec.totals, wall());
             dir->flush_diagnostics();

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "particula/core/fields.hpp"
 #include "particula/core/snapshot.hpp"
 #include "particula/core/types.hpp"
 
@@ -18,6 +19,18 @@ struct FieldError {
     Real l1 = 0;
     Real l2 = 0;
     Real linf = 0;
+};
+
+/// A per-particle array of a method's own state, seen in place: `rows` particles of `cols`
+/// values each, row-major, at `data`.  Valid until the next step (a step may reorder or
+/// reallocate the particles).  A `writable` view may be changed between steps, and the next
+/// step starts from the changed values.
+struct StateView {
+    const FieldDescriptor *field = nullptr;
+    Real *data = nullptr;
+    std::size_t rows = 0;
+    std::size_t cols = 1;
+    bool writable = false;
 };
 
 /// A conserved or monitored total, e.g. {"mass", 6.28}.
@@ -43,6 +56,10 @@ public:
 
     /// Errors against the exact solution at the current time; empty where none is known.
     virtual std::vector<FieldError> errors() const { return {}; }
+
+    /// The particles' state in place (for programs that change it between steps, such as the
+    /// Python module); empty where a method offers no views (snapshot() is then the copy).
+    virtual std::vector<StateView> state_views() { return {}; }
 };
 
 } // namespace particula

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "particula/core/snapshot.hpp"
+#include "particula/io/units.hpp"
 
 namespace particula::io {
 
@@ -21,6 +22,7 @@ struct SnapshotInfo {
     std::string version;
     std::string git_revision;
     std::string compiler;
+    UnitSystem units{}; ///< /Units and each dataset's conversion factor to cgs
 };
 
 class SnapshotWriter {

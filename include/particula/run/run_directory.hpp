@@ -29,7 +29,7 @@ public:
     /// make the snapshot writers of the run.
     RunDirectory(std::filesystem::path dir, std::string case_name, std::string method,
                  std::string resolved_case, int threads,
-                 const std::vector<io::WriterFactory> &writers);
+                 const std::vector<io::WriterFactory> &writers, io::UnitSystem units = {});
 
     const std::filesystem::path &path() const { return m_dir; }
 

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "particula/core/simulation.hpp"
 #include "particula/io/config.hpp"
 #include "particula/io/snapshot_writer.hpp"
+#include "particula/io/units.hpp"
 
 namespace particula::run {
 
@@ -24,6 +26,7 @@ struct PreparedRun {
     std::vector<Real> output_times{}; ///< increasing, the last one is t_end
     bool output_initial = true;
     std::int64_t diagnostics_every = 0; ///< 0: a diagnostics row at output times only
+    io::UnitSystem units{};             ///< [units]: recorded in the snapshots
     /// The formats of the run directory (see io/snapshot_writer.hpp), chosen by prepare().
     std::vector<io::WriterFactory> writers{};
 };
@@ -37,6 +40,9 @@ struct RunOptions {
     bool progress = true;
     int threads = 0;                         ///< recorded in run.json (0: OpenMP's default)
     const std::atomic<bool> *stop = nullptr; ///< set by a signal handler: stop cleanly
+    /// Called with every output snapshot (index, snapshot with its step set), whether or not a
+    /// run directory is written: a program that keeps the snapshots in memory.
+    std::function<void(std::size_t, const Snapshot &)> on_snapshot{};
 };
 
 struct OutputRecord {

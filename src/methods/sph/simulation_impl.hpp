@@ -115,6 +115,25 @@ public:
         return out;
     }
 
+    /// Velocities writable (the next step starts from them); the rest read-only, as changing
+    /// positions, masses or energies would leave the densities and forces of the last step
+    /// inconsistent.
+    std::vector<StateView> state_views() override {
+        static_assert(sizeof(Vec<D>) == D * sizeof(Real), "Vec<D> is D contiguous reals");
+        const std::size_t n = m_solver.size();
+        auto view = [n](const FieldDescriptor &f, const void *data, std::size_t cols,
+                        bool writable) {
+            return StateView{&f, static_cast<Real *>(const_cast<void *>(data)), n, cols, writable};
+        };
+        return {view(fields::coordinates, m_solver.x().data(), D, false),
+                view(fields::velocities, m_solver.velocities().data(), D, true),
+                view(fields::masses, m_solver.m().data(), 1, false),
+                view(fields::densities, m_solver.rho().data(), 1, false),
+                view(fields::internal_energies, m_solver.e().data(), 1, false),
+                view(fields::pressures, m_solver.p().data(), 1, false),
+                view(fields::smoothing_lengths, m_solver.h().data(), 1, false)};
+    }
+
     const Solver<D, K, neighbours::CellList<D>> &solver() const { return m_solver; }
 
 private:

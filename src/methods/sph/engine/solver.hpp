@@ -63,6 +63,8 @@ public:
     std::span<const Vec<D>> acceleration() const { return {m_p.a.data(), m_n}; }
     std::span<const Real> energy_rate() const { return {m_p.de.data(), m_n}; }
     std::span<const ParticleId> ids() const { return {m_p.id.data(), m_n}; }
+    /// The velocities, to be changed between steps: the next step's kick starts from them.
+    std::span<Vec<D>> velocities() { return {m_p.v.data(), m_n}; }
     Real next_dt() const { return m_dt_next; }
     const StepStats &stats() const { return m_stats; }
 

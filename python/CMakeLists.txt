@@ -1,0 +1,44 @@
+# The Python package particula: the extension module particula._particula (pybind11) and the
+# pure-Python files of python/particula/, laid out in ${PROJECT_BINARY_DIR}/python/particula so
+# that PYTHONPATH=build/release/python imports it from the build tree.  Debian's interpreter
+# (/usr/bin/python3) is the one with numpy, h5py and yt, so it is preferred.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+
+set(package_dir "${PROJECT_BINARY_DIR}/python/particula")
+file(GLOB binding_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp")
+# NO_EXTRAS: no link-time optimisation (the libraries are not built for it either).
+pybind11_add_module(particula_python MODULE NO_EXTRAS ${binding_sources})
+set_target_properties(particula_python PROPERTIES OUTPUT_NAME _particula
+                      LIBRARY_OUTPUT_DIRECTORY "${package_dir}")
+target_link_libraries(particula_python PRIVATE particula::run particula::exact
+                      particula::kernels particula::io)
+particula_target_options(particula_python)
+
+# The pure-Python part, copied beside the extension (again whenever a file changes).
+file(GLOB package_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/particula/*.py")
+foreach(source ${package_sources})
+  get_filename_component(name "${source}" NAME)
+  configure_file("${source}" "${package_dir}/${name}" COPYONLY)
+endforeach()
+
+# cmake --install: into the interpreter's packages below the prefix (Debian's layout,
+# lib/python3.X/dist-packages, which /usr and /usr/local both have on sys.path).
+set(PARTICULA_PYTHON_INSTALL_DIR
+    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where cmake --install puts the particula package, relative to the prefix")
+install(TARGETS particula_python LIBRARY DESTINATION "${PARTICULA_PYTHON_INSTALL_DIR}/particula")
+install(FILES ${package_sources} DESTINATION "${PARTICULA_PYTHON_INSTALL_DIR}/particula")
+
+if(PARTICULA_BUILD_TESTS)
+  # pytest over python/tests (test_examples.py runs every script of examples/).
+  add_test(NAME python.pytest
+           COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+                   "${CMAKE_CURRENT_SOURCE_DIR}/tests"
+           WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
+  set_tests_properties(python.pytest PROPERTIES LABELS unit TIMEOUT 600
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMP_NUM_THREADS=1;PARTICULA_EXE=$<TARGET_FILE:particula>")
+endif()
