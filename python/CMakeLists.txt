@@ -34,11 +34,16 @@ install(TARGETS particula_python LIBRARY DESTINATION "${PARTICULA_PYTHON_INSTALL
 install(FILES ${package_sources} DESTINATION "${PARTICULA_PYTHON_INSTALL_DIR}/particula")
 
 if(PARTICULA_BUILD_TESTS)
-  # pytest over python/tests (test_examples.py runs every script of examples/).
-  add_test(NAME python.pytest
-           COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
-                   "${CMAKE_CURRENT_SOURCE_DIR}/tests"
-           WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
-  set_tests_properties(python.pytest PROPERTIES LABELS unit TIMEOUT 600
-                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMP_NUM_THREADS=1;PARTICULA_EXE=$<TARGET_FILE:particula>")
+  # One CTest test per pytest file of python/tests (test_examples.py runs every script of
+  # examples/), so that they run side by side and each stays short.
+  file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py")
+  foreach(test_file ${python_tests})
+    get_filename_component(stem "${test_file}" NAME_WE)
+    string(REGEX REPLACE "^test_" "" label "${stem}")
+    add_test(NAME python.${label}
+             COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${test_file}"
+             WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
+    set_tests_properties(python.${label} PROPERTIES LABELS unit TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMP_NUM_THREADS=1;PARTICULA_EXE=$<TARGET_FILE:particula>")
+  endforeach()
 endif()
