@@ -96,3 +96,16 @@ def test_to_yt_opens_1d_2d_and_3d(tmp_path, name, dim):
     ds2 = particula.to_yt(path)
     np.testing.assert_array_equal(ds2.all_data()["io", "density"].d,
                                   ad["io", "density"].d)
+
+
+def test_yts_swift_reader_takes_the_units_of_a_3d_snapshot(tmp_path):
+    import yt
+
+    _, path = run_to(tmp_path, "sedov_3d", **{"units.length": "km", "units.mass": "kg",
+                                              "units.time": "s"})
+    ds = yt.load(str(path))
+    assert type(ds).__name__ == "SwiftDataset"
+    assert float(ds.length_unit.to("cm")) == pytest.approx(1e5, rel=1e-15)
+    assert float(ds.mass_unit.to("g")) == pytest.approx(1e3, rel=1e-15)
+    width = ds.domain_width.to("km").d
+    np.testing.assert_allclose(width, particula.read(path).box_size, rtol=1e-14)
