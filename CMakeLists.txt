@@ -41,7 +41,6 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(apps/particula)
-add_subdirectory(python)
 
 # The git revision, recorded in run.json and the snapshots, is read at every build, not at
 # configure time: cmake/git_revision.cmake rewrites the one source that holds it only when the
@@ -65,6 +64,9 @@ if(PARTICULA_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
+
+# The Python package (after enable_testing, so that its pytest files are CTest tests).
+add_subdirectory(python)
 
 if(PARTICULA_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -34,8 +34,9 @@ install(TARGETS particula_python LIBRARY DESTINATION "${PARTICULA_PYTHON_INSTALL
 install(FILES ${package_sources} DESTINATION "${PARTICULA_PYTHON_INSTALL_DIR}/particula")
 
 if(PARTICULA_BUILD_TESTS)
-  # One CTest test per pytest file of python/tests (test_examples.py runs every script of
-  # examples/), so that they run side by side and each stays short.
+  # One CTest test per pytest file of python/tests and per script of examples/ (each checks its
+  # own result; --quick: the smaller levels), so that they run side by side and stay short.
+  set(python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMP_NUM_THREADS=1;PARTICULA_EXE=$<TARGET_FILE:particula>")
   file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py")
   foreach(test_file ${python_tests})
     get_filename_component(stem "${test_file}" NAME_WE)
@@ -44,6 +45,14 @@ if(PARTICULA_BUILD_TESTS)
              COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${test_file}"
              WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
     set_tests_properties(python.${label} PROPERTIES LABELS unit TIMEOUT 300
-      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMP_NUM_THREADS=1;PARTICULA_EXE=$<TARGET_FILE:particula>")
+                         ENVIRONMENT "${python_env}")
+  endforeach()
+  file(GLOB examples CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/[a-z]*.py")
+  foreach(example ${examples})
+    get_filename_component(stem "${example}" NAME_WE)
+    add_test(NAME python.example.${stem} COMMAND "${Python3_EXECUTABLE}" "${example}" --quick
+             WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")
+    set_tests_properties(python.example.${stem} PROPERTIES LABELS unit TIMEOUT 300
+                         ENVIRONMENT "${python_env}")
   endforeach()
 endif()

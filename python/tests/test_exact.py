@@ -61,10 +61,10 @@ def test_scalar_riemann_rarefaction_is_the_fan():
 @pytest.mark.parametrize("dim", [1, 2, 3])
 def test_kernels_are_normalised(name, dim):
     h = 0.7
-    r = np.linspace(0, 3 * h, 300001)
+    r = np.linspace(0, 3 * h, 60001)
     w = kernels.w(name, r, h, dim)
     measure = {1: 2.0, 2: 2 * np.pi * r, 3: 4 * np.pi * r**2}[dim]
-    # Trapezoid rule on 3e5 intervals: error O(dr^2) with the kernels' kinks, far below 1e-8.
+    # Trapezoid rule on 6e4 intervals: error <= L dr^2 max|f''| / 12, about 1e-9 here.
     assert np.trapz(w * measure, r) == pytest.approx(1.0, abs=1e-8)
     dw = kernels.dw_dr(name, r, h, dim)
     np.testing.assert_allclose(np.gradient(w, r)[1:-1], dw[1:-1], atol=1e-4 * w.max() / h)

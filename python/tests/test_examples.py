@@ -1,12 +1,8 @@
-"""Every script of examples/ runs to completion (each checks its own result)."""
-import os
+"""There is an example per method in examples/ (CTest runs each one as python.example.<name>)."""
 import pathlib
-import subprocess
-import sys
 
-import pytest
-
-EXAMPLES = sorted((pathlib.Path(__file__).resolve().parents[2] / "examples").glob("*.py"))
+EXAMPLES = sorted(p for p in (pathlib.Path(__file__).resolve().parents[2] / "examples").glob("*.py")
+                  if not p.name.startswith("_"))
 
 
 def test_there_is_an_example_per_method():
@@ -15,10 +11,3 @@ def test_there_is_an_example_per_method():
     names = {p.stem for p in EXAMPLES}
     for method, _ in particula.methods():
         assert method in names, f"no examples/{method}.py"
-
-
-@pytest.mark.parametrize("script", EXAMPLES, ids=[p.stem for p in EXAMPLES])
-def test_example_runs(script, tmp_path):
-    done = subprocess.run([sys.executable, str(script), "--quick"], cwd=tmp_path,
-                          capture_output=True, text=True, env=os.environ, timeout=300)
-    assert done.returncode == 0, done.stdout + done.stderr

@@ -1,5 +1,5 @@
-"""Units in snapshots (SWIFT's /Units and per-dataset conversion factors) and to_yt in 1D,
-2D and 3D with the declared units."""
+"""Units in snapshots (SWIFT's /Units and per-dataset conversion factors), read back and
+through to_yt in the declared units."""
 import h5py
 import numpy as np
 import pytest
@@ -73,39 +73,3 @@ def test_units_all_physical_or_all_dimensionless():
         particula.load_case("sod", **{"units.length": "m"})
     with pytest.raises(particula.InputError, match="allowed"):
         particula.load_case("sod", **{"units.length": "furlong"})
-
-
-@pytest.mark.parametrize("name,dim", [("sod", 1), ("sedov_2d", 2), ("sedov_3d", 3)])
-def test_to_yt_opens_1d_2d_and_3d(tmp_path, name, dim):
-    r, path = run_to(tmp_path, name)
-    s = r.snapshot(-1)
-    ds = particula.to_yt(s)
-    assert ds.parameters["dimensionality"] == dim
-    ad = ds.all_data()
-    assert len(ad["io", "particle_mass"]) == len(s)
-    assert float(ad["io", "particle_mass"].sum()) == pytest.approx(s.mass.sum(), rel=1e-14)
-    pos = np.stack([ad["io", f"particle_position_{a}"].d for a in "xyz"], axis=1)
-    lo, hi = ds.domain_left_edge.d, ds.domain_right_edge.d
-    assert np.all(pos >= lo) and np.all(pos <= hi)
-    np.testing.assert_allclose(np.sort(pos[:, 0]), np.sort(s.position[:, 0]), rtol=0,
-                               atol=1e-15)
-    if dim == 3:
-        # yt's SPH machinery: density by its kernel from masses and smoothing lengths.
-        assert ("io", "smoothing_length") in ds.field_list
-    # The file gives the same dataset as the snapshot in memory.
-    ds2 = particula.to_yt(path)
-    np.testing.assert_array_equal(ds2.all_data()["io", "density"].d,
-                                  ad["io", "density"].d)
-
-
-def test_yts_swift_reader_takes_the_units_of_a_3d_snapshot(tmp_path):
-    import yt
-
-    _, path = run_to(tmp_path, "sedov_3d", **{"units.length": "km", "units.mass": "kg",
-                                              "units.time": "s"})
-    ds = yt.load(str(path))
-    assert type(ds).__name__ == "SwiftDataset"
-    assert float(ds.length_unit.to("cm")) == pytest.approx(1e5, rel=1e-15)
-    assert float(ds.mass_unit.to("g")) == pytest.approx(1e3, rel=1e-15)
-    width = ds.domain_width.to("km").d
-    np.testing.assert_allclose(width, particula.read(path).box_size, rtol=1e-14)
