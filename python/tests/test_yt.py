@@ -6,7 +6,6 @@ import particula
 from conftest import small_case
 
 
-
 def run_to(tmp_path, name, **more):
     r = particula.run(small_case(name, **more), output=tmp_path / name, progress=False)
     return r, tmp_path / name / f"snapshot_{len(r.snapshots) - 1:04d}.h5"
