@@ -92,6 +92,17 @@ void check_totals(const std::vector<Total> &totals, Real t, std::size_t step) {
                 fmt::format("total {} is {} at step {}, t = {:.17g}", name, value, step, t));
 }
 
+/// The output snapshot `index`, taken once, to the callback and the run directory (either may
+/// be absent).
+void hand_out_snapshot(const Simulation &sim, std::size_t index, std::size_t steps,
+                       const RunOptions &options, std::optional<RunDirectory> &dir) {
+    if (!options.on_snapshot && !dir) return;
+    Snapshot s = sim.snapshot();
+    s.step = steps;
+    if (options.on_snapshot) options.on_snapshot(index, s);
+    if (dir) dir->write_snapshot(index, std::move(s), steps);
+}
+
 } // namespace
 
 RunSummary execute(PreparedRun &run, const RunOptions &options) {
@@ -115,14 +126,7 @@ RunSummary execute(PreparedRun &run, const RunOptions &options) {
     auto output = [&] {
         OutputRecord rec{index, sim.time(), summary.steps, sim.totals(), sim.errors()};
         check_totals(rec.totals, sim.time(), summary.steps);
-        if (options.on_snapshot) {
-            Snapshot s = sim.snapshot();
-            s.step = summary.steps;
-            options.on_snapshot(index, s);
-            if (dir) dir->write_snapshot(index, std::move(s), summary.steps);
-        } else if (dir) {
-            dir->write_snapshot(index, sim.snapshot(), summary.steps);
-        }
+        hand_out_snapshot(sim, index, summary.steps, options, dir);
         if (dir) {
             dir->add_diagnostics(sim.time(), summary.steps, last_dt, sim.particle_count(),
                                  rec.totals, wall());
