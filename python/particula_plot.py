@@ -34,6 +34,7 @@ LABELS = {
     "depth": "depth $h$",
     "vx": "velocity $v_x$",
     "v": "velocity $v$",
+    "vphi": r"azimuthal velocity $v_\varphi$",
     "p": "pressure $p$",
     "e": "internal energy $e$",
     "h": "smoothing length $h$",
@@ -129,6 +130,13 @@ def plot_snapshot(run_dir, index, requested, title):
                 particles["v"] = np.sum(vel * (pos - centre), axis=1) / np.maximum(absc, 1e-300)
                 if "v" not in fields:
                     fields = (fields + ["v"])[:4]
+            if "vphi" in exact and dim == 2 and "vx" in particles:
+                # The azimuthal velocity (d x v)_z / |d| against the exact one (a vortex).
+                d = pos - centre
+                particles["vphi"] = (d[:, 0] * particles["vy"] - d[:, 1] * particles["vx"]) / \
+                    np.maximum(absc, 1e-300)
+                if not requested:
+                    fields = [f for f in ["rho", "vphi", "p", "e"] if f in particles][:4]
         else:
             absc = particles["x"]
             xname = "x"

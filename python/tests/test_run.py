@@ -105,3 +105,15 @@ def test_ctrl_c_stops_a_run_cleanly(tmp_path):
     assert proc.returncode == 130, (out, err)
     assert "interrupted: particula: interrupted at t =" in out
     assert '"interrupted"' in run_json.read_text()
+
+
+def test_the_gresho_exact_curve_is_the_azimuthal_velocity():
+    # Gresho & Chan's vortex: v_phi = 5r, 2 - 5r, 0 (peak 1 at r = 0.2); no exact energy column.
+    case = particula.load_case("gresho_2d", **{"particles.count": 16, "time.end": 0.01,
+                                               "output.times": [0.01]})
+    r = particula.run(case, progress=False)
+    ex = r.exact(-1)
+    assert "vphi" in ex and "v" not in ex and "e" not in ex
+    i = np.argmax(ex["vphi"])
+    assert ex["vphi"][i] == pytest.approx(1.0, abs=1e-3) and ex["r"][i] == pytest.approx(0.2, abs=1e-3)
+    assert "vphi" in r.errors(-1)

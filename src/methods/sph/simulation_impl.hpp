@@ -94,10 +94,7 @@ public:
         const auto rho = m_solver.rho();
         const auto p = m_solver.p();
         const auto e = m_solver.e();
-        const char *vname = m_exact.velocity == ExactSolution::Velocity::x        ? "vx"
-                            : m_exact.velocity == ExactSolution::Velocity::radial ? "v"
-                                                                                  : "vphi";
-        std::vector<ErrorNorms> norms{ErrorNorms("rho"), ErrorNorms(vname)};
+        std::vector<ErrorNorms> norms{ErrorNorms("rho"), ErrorNorms(velocity_name())};
         if (m_exact.has_energy) {
             norms.emplace_back("p");
             norms.emplace_back("e");
@@ -157,15 +154,33 @@ private:
         }
     }
 
+    /// The name of the velocity the exact solution gives: "vx" along a tube, "v" radial,
+    /// "vphi" azimuthal.
+    const char *velocity_name() const {
+        switch (m_exact.velocity) {
+        case ExactSolution::Velocity::x:
+            return "vx";
+        case ExactSolution::Velocity::radial:
+            return "v";
+        default:
+            return "vphi";
+        }
+    }
+
     Table exact_curve() const {
         const bool radial = m_exact.geometry == ExactSolution::Geometry::radial;
-        Table t({radial ? "r" : "x", "rho",
-                 m_exact.velocity == ExactSolution::Velocity::x ? "vx" : "v", "p", "e"});
+        // The velocity column is named as in errors(): the azimuthal one is "vphi".  Without an
+        // exact energy (the Gresho vortex) there is no "e" column rather than zeros.
+        std::vector<std::string> names{radial ? "r" : "x", "rho", velocity_name(), "p"};
+        if (m_exact.has_energy) names.emplace_back("e");
+        Table t(names);
         const int samples = 2001;
         for (int k = 0; k < samples; ++k) {
             const Real c = m_exact.lo + (m_exact.hi - m_exact.lo) * Real(k) / Real(samples - 1);
             const ExactState s = m_exact.at(c, time());
-            t.add_row({c, s.rho, s.v, s.p, s.e});
+            std::vector<Real> row{c, s.rho, s.v, s.p};
+            if (m_exact.has_energy) row.push_back(s.e);
+            t.add_row(row);
         }
         return t;
     }
