@@ -107,6 +107,40 @@ def choose_fields(particles, curves, requested):
     return fields[:4]
 
 
+def water_figure(particles, exact):
+    """Shallow water: bed, free surface h + b and depth in one panel, the velocity below,
+    each against the exact solution (the exact surface is drawn where the water is wet, over
+    the bed at the particles, or everywhere on a flat bed)."""
+    order = np.argsort(particles["x"])
+    x = particles["x"][order]
+    bed = particles["b"][order]
+    depth = particles["depth"][order]
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8.0, 6.8), sharex=True,
+                                      gridspec_kw=dict(height_ratios=[3, 2]))
+    floor = min(bed.min(), 0.0)
+    top.fill_between(x, floor, bed, color="#b08d57", alpha=0.6, lw=0, label="bed $b$")
+    top.plot(x, bed + depth, ".", ms=3.0, color="tab:blue", label="surface $h + b$ (particles)")
+    top.plot(x, depth, "--", lw=0.9, color="tab:cyan", label="depth $h$ (particles)")
+    if "depth" in exact and "x" in exact:
+        ex, eh = np.asarray(exact["x"]), np.asarray(exact["depth"])
+        # The bed is known at the particles only; a flat bed is known everywhere.
+        inside = (ex >= x.min()) & (ex <= x.max()) if np.ptp(bed) > 0 else True
+        wet = (eh > 0) & inside
+        surface = np.where(wet, eh + np.interp(ex, x, bed), np.nan)
+        top.plot(ex, surface, "-", color="k", lw=1.2, label="surface (exact)")
+    top.set_ylabel("elevation")
+    top.legend(loc="best", fontsize=8)
+    top.grid(alpha=0.3)
+    bottom.plot(x, particles["vx"][order], ".", ms=3.0, color="tab:blue", label="particles")
+    if "vx" in exact:
+        bottom.plot(exact["x"], exact["vx"], "-", color="k", lw=1.2, label="exact")
+    bottom.set_xlabel("x")
+    bottom.set_ylabel(LABELS["vx"])
+    bottom.legend(loc="best", fontsize=8)
+    bottom.grid(alpha=0.3)
+    return fig
+
+
 def plot_snapshot(run_dir, index, requested, title):
     h5_path = os.path.join(run_dir, f"snapshot_{index:04d}.h5")
     csv_path = os.path.join(run_dir, f"snapshot_{index:04d}.csv")
@@ -119,7 +153,9 @@ def plot_snapshot(run_dir, index, requested, title):
     fields = choose_fields(particles, curves, requested)
     exact = curves.get("exact", {})
     radial = dim > 1 and "r" in exact
-    if dim == 1 or radial or "x" in exact:
+    if dim == 1 and not requested and "depth" in particles and "b" in particles:
+        fig = water_figure(particles, exact)
+    elif dim == 1 or radial or "x" in exact:
         if radial:
             centre = lo[:dim] + 0.5 * box[:dim]
             pos = np.stack([particles[a] for a in "xyz"[:dim]], axis=1)
