@@ -92,16 +92,17 @@ def _units_of_file(path):
     import h5py
 
     with h5py.File(path, "r") as f:
-        u = f["Units"].attrs
+        # Files without /Units (or from before Header/UnitSystem) are dimensionless.
+        u = f["Units"].attrs if "Units" in f else {}
         system = f["Header"].attrs.get("UnitSystem", b"dimensionless")
         system = system.decode() if isinstance(system, bytes) else str(system)
         names = system.split() if system != "dimensionless" else ["dimensionless"] * 3
         return {
             "system": system,
             "length": names[0], "mass": names[1], "time": names[2],
-            "length_cgs": float(u["Unit length in cgs (U_L)"][0]),
-            "mass_cgs": float(u["Unit mass in cgs (U_M)"][0]),
-            "time_cgs": float(u["Unit time in cgs (U_t)"][0]),
+            "length_cgs": float(np.ravel(u.get("Unit length in cgs (U_L)", 1.0))[0]),
+            "mass_cgs": float(np.ravel(u.get("Unit mass in cgs (U_M)", 1.0))[0]),
+            "time_cgs": float(np.ravel(u.get("Unit time in cgs (U_t)", 1.0))[0]),
         }
 
 
