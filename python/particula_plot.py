@@ -141,7 +141,7 @@ def water_figure(particles, exact):
     return fig
 
 
-def plot_snapshot(run_dir, index, requested, title):
+def plot_snapshot(run_dir, index, requested, title, limits=None):
     h5_path = os.path.join(run_dir, f"snapshot_{index:04d}.h5")
     csv_path = os.path.join(run_dir, f"snapshot_{index:04d}.csv")
     curves = curves_for(run_dir, index)
@@ -212,8 +212,9 @@ def plot_snapshot(run_dir, index, requested, title):
         if field is None:
             return None
         fig, ax = plt.subplots(figsize=(6.5, 5.5))
+        vmin, vmax = (limits or {}).get(field, (None, None))  # one scale for every frame
         sc = ax.scatter(particles["x"], particles["y"], c=particles[field], s=2.0, cmap="viridis",
-                        rasterized=True)
+                        vmin=vmin, vmax=vmax, rasterized=True)
         fig.colorbar(sc, ax=ax, label=LABELS.get(field, field))
         ax.set_aspect("equal")
         ax.set_xlabel("x")
@@ -224,6 +225,31 @@ def plot_snapshot(run_dir, index, requested, title):
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+def run_name(path):
+    """The case's name as the snapshot records it (Header/RunName), or None."""
+    if h5py is None or not path.endswith(".h5"):
+        return None
+    with h5py.File(path, "r") as f:
+        name = f["Header"].attrs.get("RunName")
+    return decoded(name) if name is not None else None
+
+
+def colour_limits(snaps, field):
+    """{field: (min, max)} over every 2D/3D snapshot of the run, so that the maps of all frames
+    share one colour scale; empty for 1D runs."""
+    if h5py is None or not snaps[0].endswith(".h5"):
+        return {}
+    lo, hi = np.inf, -np.inf
+    for path in snaps:
+        dim, _, _, _, particles = read_h5(path)
+        if dim == 1 or field not in particles:
+            return {}
+        values = particles[field][np.isfinite(particles[field])]
+        if values.size:
+            lo, hi = min(lo, values.min()), max(hi, values.max())
+    return {field: (lo, hi)} if lo <= hi else {}
 
 
 def main():
@@ -237,12 +263,13 @@ def main():
     if not snaps:
         print(f"particula_plot: {args.run_dir}: no snapshots", file=sys.stderr)
         return 2
-    title = os.path.basename(os.path.normpath(args.run_dir))
+    title = run_name(snaps[0]) or os.path.basename(os.path.normpath(args.run_dir))
     requested = [f for f in args.fields.split(",") if f]
+    limits = colour_limits(snaps, (requested or ["rho"])[0])
     written = []
     for path in snaps:
         m = re.search(r"snapshot_(\d+)\.", path)
-        out = plot_snapshot(args.run_dir, int(m.group(1)), requested, title)
+        out = plot_snapshot(args.run_dir, int(m.group(1)), requested, title, limits)
         if out:
             written.append(out)
     for w in written:
