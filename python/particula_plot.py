@@ -141,6 +141,38 @@ def water_figure(particles, exact):
     return fig
 
 
+def sph_map(particles, field, dim, lo, box, pixels=256):
+    """`field` on a pixel grid over the box (the slice through the middle in 3D) by the
+    normalised SPH interpolant sum_j f_j V_j W_j / sum_j V_j W_j, V_j = m_j / rho_j, with a
+    Wendland C2 shape of support 2 h_j (for the picture only: the normalisation makes it
+    insensitive to the kernel the run used).  Pixels no particle reaches are blank."""
+    nx = pixels
+    ny = max(1, int(round(pixels * box[1] / box[0])))
+    dx, dy = box[0] / nx, box[1] / ny
+    num = np.zeros((ny, nx))
+    den = np.zeros((ny, nx))
+    x, y, h = particles["x"], particles["y"], particles["h"]
+    z_off = particles["z"] - (lo[2] + 0.5 * box[2]) if dim == 3 else np.zeros_like(x)
+    volume = particles["m"] / particles["rho"]
+    values = particles[field]
+    for j in np.nonzero(np.abs(z_off) < 2 * h)[0]:
+        support = 2 * h[j]
+        ix = np.arange(max(int((x[j] - support - lo[0]) / dx), 0),
+                       min(int((x[j] + support - lo[0]) / dx) + 1, nx))
+        iy = np.arange(max(int((y[j] - support - lo[1]) / dy), 0),
+                       min(int((y[j] + support - lo[1]) / dy) + 1, ny))
+        if ix.size == 0 or iy.size == 0:
+            continue
+        px = lo[0] + (ix + 0.5) * dx - x[j]
+        py = lo[1] + (iy + 0.5) * dy - y[j]
+        q = np.sqrt(px[None, :] ** 2 + py[:, None] ** 2 + z_off[j] ** 2) / h[j]
+        w = np.where(q < 2, (1 - q / 2) ** 4 * (1 + 2 * q), 0.0) / h[j] ** dim
+        num[np.ix_(iy, ix)] += values[j] * volume[j] * w
+        den[np.ix_(iy, ix)] += volume[j] * w
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(den > 0, num / den, np.nan)
+
+
 def plot_snapshot(run_dir, index, requested, title, limits=None):
     h5_path = os.path.join(run_dir, f"snapshot_{index:04d}.h5")
     csv_path = os.path.join(run_dir, f"snapshot_{index:04d}.csv")
@@ -213,8 +245,15 @@ def plot_snapshot(run_dir, index, requested, title, limits=None):
             return None
         fig, ax = plt.subplots(figsize=(6.5, 5.5))
         vmin, vmax = (limits or {}).get(field, (None, None))  # one scale for every frame
-        sc = ax.scatter(particles["x"], particles["y"], c=particles[field], s=2.0, cmap="viridis",
-                        vmin=vmin, vmax=vmax, rasterized=True)
+        if all(k in particles for k in ("m", "rho", "h")):
+            image = sph_map(particles, field, dim, lo, box)
+            sc = ax.imshow(image, origin="lower", cmap="viridis", vmin=vmin, vmax=vmax,
+                           extent=(lo[0], lo[0] + box[0], lo[1], lo[1] + box[1]))
+            if dim == 3:
+                ax.set_title(f"slice z = {lo[2] + 0.5 * box[2]:.3g}", fontsize=9)
+        else:
+            sc = ax.scatter(particles["x"], particles["y"], c=particles[field], s=2.0,
+                            cmap="viridis", vmin=vmin, vmax=vmax, rasterized=True)
         fig.colorbar(sc, ax=ax, label=LABELS.get(field, field))
         ax.set_aspect("equal")
         ax.set_xlabel("x")
