@@ -65,6 +65,9 @@ if(PARTICULA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# The Python package (after enable_testing, so that its pytest files are CTest tests).
+add_subdirectory(python)
+
 if(PARTICULA_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -34,6 +34,7 @@ LABELS = {
     "depth": "depth $h$",
     "vx": "velocity $v_x$",
     "v": "velocity $v$",
+    "vphi": r"azimuthal velocity $v_\varphi$",
     "p": "pressure $p$",
     "e": "internal energy $e$",
     "h": "smoothing length $h$",
@@ -106,7 +107,73 @@ def choose_fields(particles, curves, requested):
     return fields[:4]
 
 
-def plot_snapshot(run_dir, index, requested, title):
+def water_figure(particles, exact):
+    """Shallow water: bed, free surface h + b and depth in one panel, the velocity below,
+    each against the exact solution (the exact surface is drawn where the water is wet, over
+    the bed at the particles, or everywhere on a flat bed)."""
+    order = np.argsort(particles["x"])
+    x = particles["x"][order]
+    bed = particles["b"][order]
+    depth = particles["depth"][order]
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8.0, 6.8), sharex=True,
+                                      gridspec_kw=dict(height_ratios=[3, 2]))
+    floor = min(bed.min(), 0.0)
+    top.fill_between(x, floor, bed, color="#b08d57", alpha=0.6, lw=0, label="bed $b$")
+    top.plot(x, bed + depth, ".", ms=3.0, color="tab:blue", label="surface $h + b$ (particles)")
+    top.plot(x, depth, "--", lw=0.9, color="tab:cyan", label="depth $h$ (particles)")
+    if "depth" in exact and "x" in exact:
+        ex, eh = np.asarray(exact["x"]), np.asarray(exact["depth"])
+        # The bed is known at the particles only; a flat bed is known everywhere.
+        inside = (ex >= x.min()) & (ex <= x.max()) if np.ptp(bed) > 0 else True
+        wet = (eh > 0) & inside
+        surface = np.where(wet, eh + np.interp(ex, x, bed), np.nan)
+        top.plot(ex, surface, "-", color="k", lw=1.2, label="surface (exact)")
+    top.set_ylabel("elevation")
+    top.legend(loc="best", fontsize=8)
+    top.grid(alpha=0.3)
+    bottom.plot(x, particles["vx"][order], ".", ms=3.0, color="tab:blue", label="particles")
+    if "vx" in exact:
+        bottom.plot(exact["x"], exact["vx"], "-", color="k", lw=1.2, label="exact")
+    bottom.set_xlabel("x")
+    bottom.set_ylabel(LABELS["vx"])
+    bottom.legend(loc="best", fontsize=8)
+    bottom.grid(alpha=0.3)
+    return fig
+
+
+def sph_map(particles, field, dim, lo, box, pixels=256):
+    """`field` on a pixel grid over the box (the slice through the middle in 3D) by the
+    normalised SPH interpolant sum_j f_j V_j W_j / sum_j V_j W_j, V_j = m_j / rho_j, with a
+    Wendland C2 shape of support 2 h_j (for the picture only: the normalisation makes it
+    insensitive to the kernel the run used).  Pixels no particle reaches are blank."""
+    nx = pixels
+    ny = max(1, int(round(pixels * box[1] / box[0])))
+    dx, dy = box[0] / nx, box[1] / ny
+    num = np.zeros((ny, nx))
+    den = np.zeros((ny, nx))
+    x, y, h = particles["x"], particles["y"], particles["h"]
+    z_off = particles["z"] - (lo[2] + 0.5 * box[2]) if dim == 3 else np.zeros_like(x)
+    volume = particles["m"] / particles["rho"]
+    values = particles[field]
+    for j in np.nonzero(np.abs(z_off) < 2 * h)[0]:
+        support = 2 * h[j]
+        ix = np.arange(max(int((x[j] - support - lo[0]) / dx), 0),
+                       min(int((x[j] + support - lo[0]) / dx) + 1, nx))
+        iy = np.arange(max(int((y[j] - support - lo[1]) / dy), 0),
+                       min(int((y[j] + support - lo[1]) / dy) + 1, ny))
+        if ix.size == 0 or iy.size == 0:
+            continue
+        px = lo[0] + (ix + 0.5) * dx - x[j]
+        py = lo[1] + (iy + 0.5) * dy - y[j]
+        q = np.sqrt(px[None, :] ** 2 + py[:, None] ** 2 + z_off[j] ** 2) / h[j]
+        w = np.where(q < 2, (1 - q / 2) ** 4 * (1 + 2 * q), 0.0) / h[j] ** dim
+        num[np.ix_(iy, ix)] += values[j] * volume[j] * w
+        den[np.ix_(iy, ix)] += volume[j] * w
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(den > 0, num / den, np.nan)
+
+
+def plot_snapshot(run_dir, index, requested, title, limits=None):
     h5_path = os.path.join(run_dir, f"snapshot_{index:04d}.h5")
     csv_path = os.path.join(run_dir, f"snapshot_{index:04d}.csv")
     curves = curves_for(run_dir, index)
@@ -118,7 +185,9 @@ def plot_snapshot(run_dir, index, requested, title):
     fields = choose_fields(particles, curves, requested)
     exact = curves.get("exact", {})
     radial = dim > 1 and "r" in exact
-    if dim == 1 or radial or "x" in exact:
+    if dim == 1 and not requested and "depth" in particles and "b" in particles:
+        fig = water_figure(particles, exact)
+    elif dim == 1 or radial or "x" in exact:
         if radial:
             centre = lo[:dim] + 0.5 * box[:dim]
             pos = np.stack([particles[a] for a in "xyz"[:dim]], axis=1)
@@ -129,6 +198,13 @@ def plot_snapshot(run_dir, index, requested, title):
                 particles["v"] = np.sum(vel * (pos - centre), axis=1) / np.maximum(absc, 1e-300)
                 if "v" not in fields:
                     fields = (fields + ["v"])[:4]
+            if "vphi" in exact and dim == 2 and "vx" in particles:
+                # The azimuthal velocity (d x v)_z / |d| against the exact one (a vortex).
+                d = pos - centre
+                particles["vphi"] = (d[:, 0] * particles["vy"] - d[:, 1] * particles["vx"]) / \
+                    np.maximum(absc, 1e-300)
+                if not requested:
+                    fields = [f for f in ["rho", "vphi", "p", "e"] if f in particles][:4]
         else:
             absc = particles["x"]
             xname = "x"
@@ -168,8 +244,16 @@ def plot_snapshot(run_dir, index, requested, title):
         if field is None:
             return None
         fig, ax = plt.subplots(figsize=(6.5, 5.5))
-        sc = ax.scatter(particles["x"], particles["y"], c=particles[field], s=2.0, cmap="viridis",
-                        rasterized=True)
+        vmin, vmax = (limits or {}).get(field, (None, None))  # one scale for every frame
+        if all(k in particles for k in ("m", "rho", "h")):
+            image = sph_map(particles, field, dim, lo, box)
+            sc = ax.imshow(image, origin="lower", cmap="viridis", vmin=vmin, vmax=vmax,
+                           extent=(lo[0], lo[0] + box[0], lo[1], lo[1] + box[1]))
+            if dim == 3:
+                ax.set_title(f"slice z = {lo[2] + 0.5 * box[2]:.3g}", fontsize=9)
+        else:
+            sc = ax.scatter(particles["x"], particles["y"], c=particles[field], s=2.0,
+                            cmap="viridis", vmin=vmin, vmax=vmax, rasterized=True)
         fig.colorbar(sc, ax=ax, label=LABELS.get(field, field))
         ax.set_aspect("equal")
         ax.set_xlabel("x")
@@ -180,6 +264,31 @@ def plot_snapshot(run_dir, index, requested, title):
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+def run_name(path):
+    """The case's name as the snapshot records it (Header/RunName), or None."""
+    if h5py is None or not path.endswith(".h5"):
+        return None
+    with h5py.File(path, "r") as f:
+        name = f["Header"].attrs.get("RunName")
+    return decoded(name) if name is not None else None
+
+
+def colour_limits(snaps, field):
+    """{field: (min, max)} over every 2D/3D snapshot of the run, so that the maps of all frames
+    share one colour scale; empty for 1D runs."""
+    if h5py is None or not snaps[0].endswith(".h5"):
+        return {}
+    lo, hi = np.inf, -np.inf
+    for path in snaps:
+        dim, _, _, _, particles = read_h5(path)
+        if dim == 1 or field not in particles:
+            return {}
+        values = particles[field][np.isfinite(particles[field])]
+        if values.size:
+            lo, hi = min(lo, values.min()), max(hi, values.max())
+    return {field: (lo, hi)} if lo <= hi else {}
 
 
 def main():
@@ -193,12 +302,13 @@ def main():
     if not snaps:
         print(f"particula_plot: {args.run_dir}: no snapshots", file=sys.stderr)
         return 2
-    title = os.path.basename(os.path.normpath(args.run_dir))
+    title = run_name(snaps[0]) or os.path.basename(os.path.normpath(args.run_dir))
     requested = [f for f in args.fields.split(",") if f]
+    limits = colour_limits(snaps, (requested or ["rho"])[0])
     written = []
     for path in snaps:
         m = re.search(r"snapshot_(\d+)\.", path)
-        out = plot_snapshot(args.run_dir, int(m.group(1)), requested, title)
+        out = plot_snapshot(args.run_dir, int(m.group(1)), requested, title, limits)
         if out:
             written.append(out)
     for w in written:
