@@ -20,6 +20,20 @@ const io::EnumNames<integrators::Scheme> &integrator_names() {
     return names;
 }
 
+const io::EnumNames<Scheme> &scheme_names() {
+    static const io::EnumNames<Scheme> names{{Scheme::mls, "mls"},
+                                             {Scheme::conservative, "conservative"}};
+    return names;
+}
+
+const io::EnumNames<Limiter> &limiter_names() {
+    static const io::EnumNames<Limiter> names{{Limiter::none, "none"},
+                                              {Limiter::minmod, "minmod"},
+                                              {Limiter::mc, "mc"},
+                                              {Limiter::van_leer, "van_leer"}};
+    return names;
+}
+
 const io::EnumNames<bool> &viscosity_names() {
     static const io::EnumNames<bool> names{{false, "none"}, {true, "von_neumann_richtmyer"}};
     return names;
@@ -33,6 +47,12 @@ using io::KeyValue;
 using io::KeyValues;
 
 bool is_kind(const KeyValues &v, const char *kind) { return v.string("initial.kind") == kind; }
+
+/// Keys of the lecture's MLS scheme only.
+Key mls_only(Key k) {
+    k.when.insert(k.when.begin(), io::Clause{"shallow_water.scheme", {"mls"}});
+    return k;
+}
 
 /// A default that is `special` for initial.kind = `kind` and `otherwise` else.
 template <class T>
@@ -95,6 +115,7 @@ std::vector<Key> initial_keys() {
                 },
                 "1 with both sides wet, else 0")
             .doc("width of the tanh step, in initial spacings (0: sharp)")
+            .used_when("shallow_water.scheme", {"mls"})
             .used_when("initial.kind", {"dam_break"}),
         Key::real("initial.reference_depth", 1.0, Bounds::positive())
             .doc("depth H where the wave's velocity is 0: u = 2 (sqrt(g h0) - sqrt(g H))")
@@ -116,7 +137,7 @@ std::vector<Key> mls_keys() {
     const auto basis = [](const KeyValues &v) {
         return mls::basis_size(1, int(v.integer("mls.order")));
     };
-    return {
+    std::vector<Key> keys{
         Key::integer("mls.order", d.fit.order, Bounds::between(1, 3))
             .doc("order of the MLS polynomial"),
         Key::choice("mls.weight", mls::weight_kind_names(), mls::to_string(d.fit.weight.kind))
@@ -150,19 +171,35 @@ std::vector<Key> mls_keys() {
             .doc("search radius, in initial spacings")
             .used_when("mls.neighbours", {"radius"}),
     };
+    for (auto &k : keys) k = mls_only(std::move(k));
+    return keys;
 }
 
 std::vector<Key> stepping_keys() {
     const Options d;
+    const ConservativeOptions dc;
     const char *vnr = "von_neumann_richtmyer";
-    return {
-        Key::choice("time.integrator", integrator_names(), d.scheme).doc("rk4, or rk2 (Heun)"),
+    std::vector<Key> common{
         Key::real("time.cfl", d.cfl, Bounds{0, 2, true, false})
-            .doc("dt = cfl min spacing / (c + |u| + viscous speed)"),
+            .doc("dt = cfl min spacing / (c + |u| + viscous speed)")
+            .used_when("shallow_water.scheme", {"mls"}),
+        Key::real("time.cfl", dc.cfl, Bounds{0, 1, true, false})
+            .doc("dt = cfl min segment / (c + compression speed)")
+            .used_when("shallow_water.scheme", {"conservative"}),
         Key::real("time.dt", std::nullopt, Bounds::positive())
             .optional_key("the CFL step")
             .example_value(Real(1e-3))
             .doc("a fixed step instead of the CFL step"),
+        Key::choice("conservative.limiter", limiter_names(), dc.limiter)
+            .doc("slope limiter of the surface and velocity reconstruction (none: first order)")
+            .used_when("shallow_water.scheme", {"conservative"}),
+        Key::real("conservative.split_front", dc.split_front, Bounds::non_negative())
+            .doc("split the particle at a wet/dry front when it is longer than this many times "
+                 "its neighbour (0: off; else > 1)")
+            .used_when("shallow_water.scheme", {"conservative"}),
+    };
+    std::vector<Key> keys{
+        Key::choice("time.integrator", integrator_names(), d.scheme).doc("rk4, or rk2 (Heun)"),
         Key::choice("viscosity.model", viscosity_names(), std::nullopt)
             .default_by(by_kind<std::string>("dam_break", vnr, "none"),
                         "von_neumann_richtmyer for dam_break, else none")
@@ -182,6 +219,8 @@ std::vector<Key> stepping_keys() {
             .doc("merge the two particles of every gap narrower than this, in initial "
                  "spacings (0: off)"),
     };
+    for (auto &k : keys) common.push_back(mls_only(std::move(k)));
+    return common;
 }
 
 } // namespace
@@ -191,6 +230,9 @@ const io::KeyTable &keys() {
         const Options d;
         std::vector<Key> all{
             Key::real("physics.gravity", d.gravity, Bounds::positive()).doc("g"),
+            Key::choice("shallow_water.scheme", scheme_names(), Scheme::conservative)
+                .doc("mls (the lecture's MLS derivatives) or conservative (volumes and pair "
+                     "forces)"),
             Key::choice("initial.kind",
                         {"expression", "lake_at_rest", "dam_break", "simple_wave", "thacker"},
                         "expression")

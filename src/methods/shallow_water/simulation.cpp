@@ -11,38 +11,62 @@ ShallowWaterSimulation::ShallowWaterSimulation(
     Solver solver, ExactSolution exact, std::vector<std::pair<std::string, std::string>> scheme)
     : m_solver(std::move(solver)), m_exact(std::move(exact)), m_scheme(std::move(scheme)) {}
 
-Snapshot ShallowWaterSimulation::snapshot() const {
-    const Solver &s = m_solver;
-    const Options &o = s.options();
+Curve exact_curve(const ExactSolution &exact, Real lo, Real hi, Real t) {
+    Curve c{"exact", Table({"x", "depth", "vx"})};
+    const int samples = 2001;
+    for (int k = 0; k < samples; ++k) {
+        const Real x = lo + (hi - lo) * Real(k) / (samples - 1);
+        const auto e = exact(x, t);
+        c.table.add_row({x, e.depth, e.velocity});
+    }
+    return c;
+}
+
+std::vector<FieldError> particle_errors(const ExactSolution &exact, Real t,
+                                        const std::vector<Real> &x, const std::vector<Real> &h,
+                                        const std::vector<Real> &u, const std::vector<Real> &d) {
+    ErrorNorms eh("depth"), eu("u");
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const auto e = exact(x[i], t);
+        eh.add(h[i] - e.depth, d[i]);
+        eu.add(u[i] - e.velocity, d[i]);
+    }
+    return {eh.result(), eu.result()};
+}
+
+Snapshot particle_snapshot(Real t, Real lo, Real hi, bool periodic, const std::vector<Real> &x,
+                           const std::vector<Real> &h, const std::vector<Real> &u,
+                           const std::vector<Real> &m, const std::vector<ParticleId> &ids,
+                           const std::function<Real(Real)> &bed) {
     Snapshot snap;
-    snap.time = s.time();
+    snap.time = t;
     snap.dimension = 1;
-    snap.box_lo = {o.lo, 0, 0};
-    snap.box_size = {o.hi - o.lo, 0, 0};
-    snap.periodic = {o.boundary == Boundary::periodic, false, false};
-    const std::size_t n = s.size();
+    snap.box_lo = {lo, 0, 0};
+    snap.box_size = {hi - lo, 0, 0};
+    snap.periodic = {periodic, false, false};
+    const std::size_t n = x.size();
     snap.coordinates.resize(n);
     snap.velocities.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        snap.coordinates[i] = {s.x()[i], 0, 0};
-        snap.velocities[i] = {s.u()[i], 0, 0};
+        snap.coordinates[i] = {x[i], 0, 0};
+        snap.velocities[i] = {u[i], 0, 0};
     }
-    snap.ids = s.ids();
-    snap.add(fields::depths, s.h());
-    snap.add(fields::masses, s.m()); // h times length
-    std::vector<Real> bed(n);
-    for (std::size_t i = 0; i < n; ++i) bed[i] = s.bed(s.x()[i]);
-    snap.add(fields::bed_elevations, std::move(bed));
-    if (m_exact) {
-        Curve c{"exact", Table({"x", "depth", "vx"})};
-        const int samples = 2001;
-        for (int k = 0; k < samples; ++k) {
-            const Real x = o.lo + (o.hi - o.lo) * Real(k) / (samples - 1);
-            const auto e = m_exact(x, s.time());
-            c.table.add_row({x, e.depth, e.velocity});
-        }
-        snap.curves.push_back(std::move(c));
-    }
+    snap.ids = ids;
+    snap.add(fields::depths, h);
+    snap.add(fields::masses, m); // h times length
+    std::vector<Real> b(n);
+    for (std::size_t i = 0; i < n; ++i) b[i] = bed(x[i]);
+    snap.add(fields::bed_elevations, std::move(b));
+    return snap;
+}
+
+Snapshot ShallowWaterSimulation::snapshot() const {
+    const Solver &s = m_solver;
+    const Options &o = s.options();
+    Snapshot snap =
+        particle_snapshot(s.time(), o.lo, o.hi, o.boundary == Boundary::periodic, s.x(), s.h(),
+                          s.u(), s.m(), s.ids(), [&s](Real x) { return s.bed(x); });
+    if (m_exact) snap.curves.push_back(exact_curve(m_exact, o.lo, o.hi, s.time()));
     snap.scheme = m_scheme;
     return snap;
 }
@@ -55,14 +79,7 @@ std::vector<Total> ShallowWaterSimulation::totals() const {
 std::vector<FieldError> ShallowWaterSimulation::errors() const {
     if (!m_exact) return {};
     const Solver &s = m_solver;
-    const auto d = s.voronoi_lengths();
-    ErrorNorms eh("depth"), eu("u");
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        const auto e = m_exact(s.x()[i], s.time());
-        eh.add(s.h()[i] - e.depth, d[i]);
-        eu.add(s.u()[i] - e.velocity, d[i]);
-    }
-    return {eh.result(), eu.result()};
+    return particle_errors(m_exact, s.time(), s.x(), s.h(), s.u(), s.voronoi_lengths());
 }
 
 } // namespace particula::shallow_water

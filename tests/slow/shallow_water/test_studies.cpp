@@ -22,8 +22,9 @@ struct Result {
 };
 
 Result run(const std::string &name, std::size_t n) {
-    auto cfg = io::Config::from_file(std::string(PARTICULA_SOURCE_DIR) + "/cases/" + name + ".toml",
-                                     {"particles.count=" + std::to_string(n)});
+    auto cfg =
+        io::Config::from_file(std::string(PARTICULA_SOURCE_DIR) + "/cases/" + name + ".toml",
+                              {"particles.count=" + std::to_string(n), "shallow_water.scheme=mls"});
     const Real t_end = cfg.real("time.end");
     auto sim = make_shallow_water(cfg);
     const auto &sw = dynamic_cast<const ShallowWaterSimulation &>(*sim);

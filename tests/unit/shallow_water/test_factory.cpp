@@ -16,14 +16,16 @@ namespace {
 
 std::unique_ptr<Simulation> from_case(const std::string &name,
                                       const std::vector<std::string> &overrides = {}) {
-    auto cfg = io::Config::from_file(std::string(PARTICULA_SOURCE_DIR) + "/cases/" + name + ".toml",
-                                     overrides);
+    auto all = overrides;
+    all.push_back("shallow_water.scheme=mls");
+    auto cfg =
+        io::Config::from_file(std::string(PARTICULA_SOURCE_DIR) + "/cases/" + name + ".toml", all);
     (void)cfg.real("time.end");
     return make_shallow_water(cfg);
 }
 
 std::unique_ptr<Simulation> from_text(const std::string &text) {
-    auto cfg = io::Config::from_string(text);
+    auto cfg = io::Config::from_string(text, "case.toml", {"shallow_water.scheme=mls"});
     return make_shallow_water(cfg);
 }
 
@@ -140,13 +142,15 @@ velocity = "1"
 // Defaults that depend on other choices come from the key table: the MLS weight's own alpha,
 // the stencil size of the order, and the dam break's viscosity and gap sizes.
 TEST(ShallowWaterFactory, DefaultsFollowTheChoices) {
-    auto cfg = io::Config::from_string(base + "[initial]\ndepth = \"1 + 0.1*sin(2*pi*x)\"\n",
-                                       "base.toml", {"mls.weight=\"gaussian\"", "mls.order=3"});
+    auto cfg = io::Config::from_string(
+        base + "[initial]\ndepth = \"1 + 0.1*sin(2*pi*x)\"\n", "base.toml",
+        {"mls.weight=\"gaussian\"", "mls.order=3", "shallow_water.scheme=mls"});
     make_shallow_water(cfg);
     EXPECT_EQ(cfg.resolved_real("mls.alpha"), 6.25);
     EXPECT_EQ(cfg.resolved_real("mls.count"), 2 * mls::basis_size(1, 3) + 1);
     auto dam = io::Config::from_string(
-        "[initial]\nkind = \"dam_break\"\nleft = { depth = 1.0 }\nright = { depth = 0.5 }\n");
+        "[initial]\nkind = \"dam_break\"\nleft = { depth = 1.0 }\nright = { depth = 0.5 }\n",
+        "dam.toml", {"shallow_water.scheme=mls"});
     make_shallow_water(dam);
     EXPECT_EQ(dam.resolved_real("particles.insert_gap"), 2.5);
     EXPECT_EQ(dam.resolved_real("particles.merge_gap"), 0.2);

@@ -24,7 +24,8 @@ struct CaseRun {
     }
 };
 
-CaseRun make(const std::string &name, const std::vector<std::string> &overrides) {
+CaseRun make(const std::string &name, std::vector<std::string> overrides) {
+    overrides.push_back("shallow_water.scheme=mls");
     auto cfg = io::Config::from_file(std::string(PARTICULA_SOURCE_DIR) + "/cases/" + name + ".toml",
                                      overrides);
     CaseRun r;

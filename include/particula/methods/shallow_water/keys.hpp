@@ -2,6 +2,7 @@
 // The keys of the shallow_water method and the names of its choices.
 #include "particula/integrators/runge_kutta.hpp"
 #include "particula/io/keys.hpp"
+#include "particula/methods/shallow_water/conservative.hpp"
 #include "particula/methods/shallow_water/solver.hpp"
 
 namespace particula::shallow_water {
@@ -9,6 +10,10 @@ namespace particula::shallow_water {
 const io::KeyTable &keys();
 const io::EnumNames<Boundary> &boundary_names();
 const io::EnumNames<NeighbourMode> &neighbour_names();
+/// shallow_water.scheme: "mls", "conservative".
+const io::EnumNames<Scheme> &scheme_names();
+/// conservative.limiter: "none", "minmod", "mc", "van_leer".
+const io::EnumNames<Limiter> &limiter_names();
 /// time.integrator: "rk4", "rk2" (Heun's method).
 const io::EnumNames<integrators::Scheme> &integrator_names();
 /// viscosity.model: "none" (false), "von_neumann_richtmyer" (true).

@@ -14,6 +14,20 @@ namespace particula::shallow_water {
 
 using ExactSolution = std::function<exact::ShallowWaterState(Real x, Real t)>;
 
+/// The exact solution at time t on 2001 points of [lo, hi], as the curve `exact` (x, depth, vx).
+Curve exact_curve(const ExactSolution &exact, Real lo, Real hi, Real t);
+/// "depth" and "u" at the particles x against the exact solution at time t, each error
+/// weighted by the particle's length d_j (see ShallowWaterSimulation::errors).
+std::vector<FieldError> particle_errors(const ExactSolution &exact, Real t,
+                                        const std::vector<Real> &x, const std::vector<Real> &h,
+                                        const std::vector<Real> &u, const std::vector<Real> &d);
+/// The particle columns of a 1D shallow-water snapshot (coordinates, velocities, depths, masses,
+/// bed) on the domain [lo, hi].
+Snapshot particle_snapshot(Real t, Real lo, Real hi, bool periodic, const std::vector<Real> &x,
+                           const std::vector<Real> &h, const std::vector<Real> &u,
+                           const std::vector<Real> &m, const std::vector<ParticleId> &ids,
+                           const std::function<Real(Real)> &bed);
+
 class ShallowWaterSimulation : public Simulation {
 public:
     ShallowWaterSimulation(Solver solver, ExactSolution exact,
