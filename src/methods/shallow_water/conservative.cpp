@@ -31,21 +31,22 @@ Real limited(Limiter l, Real a, Real b) {
 }
 
 /// Velocity u* and pressure p* = g h*^2/2 at an interface between the states (hl, ul) and
-/// (hr, ur): the Lagrangian two-shock approximation, two passes from the acoustic solution.
+/// (hr, ur): the Lagrangian acoustic solution, corrected once with the bore impedance
+/// sqrt(g h_K h* (h_K + h*)/2) on each side that it compresses (h* > h_K).
 std::pair<Real, Real> riemann(Real g, Real hl, Real ul, Real hr, Real ur) {
     const Real pl = 0.5 * g * hl * hl, pr = 0.5 * g * hr * hr;
     Real cl = hl * std::sqrt(g * hl), cr = hr * std::sqrt(g * hr);
     if (!(cl + cr > 0)) return {0.5 * (ul + ur), 0};
-    Real us = 0, ps = 0;
-    for (int pass = 0; pass < 3; ++pass) {
-        us = (cl * ul + cr * ur + pl - pr) / (cl + cr);
-        ps = (cr * pl + cl * pr + cl * cr * (ul - ur)) / (cl + cr);
-        if (pass == 2 || !(ps > 0)) break;
-        // Bore impedance sqrt(g h_K h* (h_K + h*)/2) on the side that is compressed.
+    Real inv = 1 / (cl + cr);
+    Real ps = (cr * pl + cl * pr + cl * cr * (ul - ur)) * inv;
+    if (ps > pl || ps > pr) { // h* > h_K on a side: a bore there
         const Real hs = std::sqrt(2 * ps / g);
-        if (hs > hl) cl = std::sqrt(0.5 * g * hl * hs * (hl + hs));
-        if (hs > hr) cr = std::sqrt(0.5 * g * hr * hs * (hr + hs));
+        if (ps > pl) cl = std::sqrt(0.5 * g * hl * hs * (hl + hs));
+        if (ps > pr) cr = std::sqrt(0.5 * g * hr * hs * (hr + hs));
+        inv = 1 / (cl + cr);
+        ps = (cr * pl + cl * pr + cl * cr * (ul - ur)) * inv;
     }
+    const Real us = (cl * ul + cr * ur + pl - pr) * inv;
     return {us, std::max(ps, Real(0))};
 }
 
@@ -131,7 +132,7 @@ void ConservativeSolver::reconstruct(const std::vector<Real> &X, const std::vect
         } else if (has_l && has_r) {
             // Limited in the characteristic variables dw = du +- (g/c) d(eta) of the particle
             // (the linearised Riemann invariants), which keeps a bore free of overshoots.
-            const Real k = std::sqrt(g / std::max(m_h[j], tiny));
+            const Real k = std::sqrt(g / std::max(m_h[j], tiny)); // g / c
             const Real del = (e - el) / (c - cl), der = (er - e) / (cr - c);
             const Real dul = (u[j] - ul) / (c - cl), dur = (ur - u[j]) / (cr - c);
             const Real wp = limited(m_opt.limiter, dul + k * del, dur + k * der);
@@ -151,7 +152,8 @@ void ConservativeSolver::reconstruct(const std::vector<Real> &X, const std::vect
     }
 }
 
-void ConservativeSolver::rates(const std::vector<Real> &X, const std::vector<Real> &u, Rates &out) {
+void ConservativeSolver::rates(const std::vector<Real> &X, const std::vector<Real> &u,
+                               Rates &out, bool with_dt) {
     const std::size_t n = m_V.size();
     const Real g = m_opt.gravity;
     reconstruct(X, u);
@@ -196,11 +198,13 @@ void ConservativeSolver::rates(const std::vector<Real> &X, const std::vector<Rea
     }
     out.wall_force = m_left == End::periodic ? 0 : p[0] - p[n];
     out.bed_force = 0;
-    Real dt = std::numeric_limits<Real>::infinity();
     for (std::size_t j = 0; j < n; ++j) {
         const Real bedf = 0.5 * g * (m_hm[j] + m_hp[j]) * (m_bx[j] - m_bx[j + 1]);
         out.du[j] = (p[j] - p[j + 1] + bedf) / m_V[j];
         out.bed_force += bedf;
+    }
+    Real dt = std::numeric_limits<Real>::infinity();
+    for (std::size_t j = 0; with_dt && j < n; ++j) {
         // A wave crosses the segment at c relative to the water, and the segment must not close.
         const Real len = X[j + 1] - X[j];
         const Real c = std::sqrt(g * std::max({m_h[j], m_hm[j], m_hp[j]}));
@@ -224,7 +228,7 @@ Real ConservativeSolver::step(Real t_stop) {
     for (std::size_t k = 0; k <= n; ++k) m_X1[k] = m_X[k] + dt * m_r0.dX[k];
     for (std::size_t j = 0; j < n; ++j) u1[j] = m_u[j] + dt * m_r0.du[j];
     check(m_X1, u1);
-    rates(m_X1, u1, m_r1);
+    rates(m_X1, u1, m_r1, false);
     for (std::size_t k = 0; k <= n; ++k) m_X[k] = 0.5 * (m_X[k] + m_X1[k] + dt * m_r1.dX[k]);
     for (std::size_t j = 0; j < n; ++j) m_u[j] = 0.5 * (m_u[j] + u1[j] + dt * m_r1.du[j]);
     m_wall_impulse += 0.5 * dt * (m_r0.wall_force + m_r1.wall_force);

@@ -52,7 +52,7 @@ struct ConservativeOptions {
     Real lo = 0, hi = 1;
     Boundary boundary = Boundary::wall;
     Limiter limiter = Limiter::mc;
-    Real cfl = 0.4; ///< dt = cfl * min_j len_j / (c_j + compression speed_j)
+    Real cfl = 0.8; ///< dt = cfl * min_j len_j / (c_j + compression speed_j)
     Real dt = 0;    ///< > 0: a fixed step instead of the CFL step
     /// > 1: split the particle at a front when its segment is longer than this many times its
     /// neighbour's (0: off).
@@ -100,13 +100,14 @@ public:
     std::size_t splits() const { return m_split; }
 
     /// The time derivatives at state (X, u): X' (n + 1), u' (n); public for tests.  Also
-    /// returns the external forces (walls, bed) and the largest stable step.
+    /// returns the external forces (walls, bed) and, `with_dt`, the largest stable step.
     struct Rates {
         std::vector<Real> dX, du;
         Real wall_force = 0, bed_force = 0;
         Real max_dt = 0;
     };
-    void rates(const std::vector<Real> &X, const std::vector<Real> &u, Rates &out);
+    void rates(const std::vector<Real> &X, const std::vector<Real> &u, Rates &out,
+               bool with_dt = true);
 
 private:
     enum class End { wall, open, free, periodic };
