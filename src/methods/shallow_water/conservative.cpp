@@ -152,8 +152,8 @@ void ConservativeSolver::reconstruct(const std::vector<Real> &X, const std::vect
     }
 }
 
-void ConservativeSolver::rates(const std::vector<Real> &X, const std::vector<Real> &u,
-                               Rates &out, bool with_dt) {
+void ConservativeSolver::rates(const std::vector<Real> &X, const std::vector<Real> &u, Rates &out,
+                               bool with_dt) {
     const std::size_t n = m_V.size();
     const Real g = m_opt.gravity;
     reconstruct(X, u);

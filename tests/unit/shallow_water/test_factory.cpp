@@ -6,6 +6,7 @@
 #include <string>
 
 #include "particula/io/config.hpp"
+#include "particula/methods/shallow_water/conservative_simulation.hpp"
 #include "particula/methods/shallow_water/factory.hpp"
 #include "particula/methods/shallow_water/simulation.hpp"
 
@@ -157,4 +158,32 @@ TEST(ShallowWaterFactory, DefaultsFollowTheChoices) {
     EXPECT_EQ(dam.resolved_real("initial.smoothing"), 1.0); // both sides wet
     EXPECT_NE(dam.resolved_toml().find("model = \"von_neumann_richtmyer\""), std::string::npos)
         << dam.resolved_toml();
+}
+
+// Without shallow_water.scheme every case runs the conservative scheme, with the same snapshot
+// layout and the exact initial data at the segment centres; a key of the MLS scheme is refused
+// naming the choice that enables it.
+TEST(ShallowWaterFactory, ConservativeIsTheDefault) {
+    for (const char *name :
+         {"lake_at_rest", "simple_wave", "dam_break_wet", "dam_break_dry", "thacker_bowl"}) {
+        auto cfg = io::Config::from_file(
+            std::string(PARTICULA_SOURCE_DIR) + "/cases/" + name + ".toml", {});
+        (void)cfg.real("time.end");
+        const auto sim = make_shallow_water(cfg);
+        EXPECT_NE(dynamic_cast<const ConservativeSimulation *>(sim.get()), nullptr) << name;
+        const Snapshot s = sim->snapshot();
+        EXPECT_EQ(s.velocities.size(), s.size());
+        ASSERT_EQ(s.curves.size(), 1u) << name;
+        for (const auto &e : sim->errors()) EXPECT_LT(e.linf, 1e-12) << name << e.field;
+    }
+    auto cfg = io::Config::from_string(base + "[initial]\ndepth = \"1\"\n", "case.toml",
+                                       {"viscosity.model=\"none\""});
+    try {
+        make_shallow_water(cfg);
+        cfg.check_all_used(); // as the driver does after building the method
+        ADD_FAILURE() << "viscosity.model accepted with the conservative scheme";
+    } catch (const InputError &e) {
+        EXPECT_NE(std::string(e.what()).find("shallow_water.scheme"), std::string::npos)
+            << e.what();
+    }
 }
