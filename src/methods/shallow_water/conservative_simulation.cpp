@@ -2,11 +2,6 @@
 
 namespace particula::shallow_water {
 
-ConservativeSimulation::ConservativeSimulation(
-    ConservativeSolver solver, ExactSolution exact,
-    std::vector<std::pair<std::string, std::string>> scheme)
-    : m_solver(std::move(solver)), m_exact(std::move(exact)), m_scheme(std::move(scheme)) {}
-
 Snapshot ConservativeSimulation::snapshot() const {
     const ConservativeSolver &s = m_solver;
     const ConservativeOptions &o = s.options();
@@ -16,11 +11,6 @@ Snapshot ConservativeSimulation::snapshot() const {
     if (m_exact) snap.curves.push_back(exact_curve(m_exact, o.lo, o.hi, s.time()));
     snap.scheme = m_scheme;
     return snap;
-}
-
-std::vector<Total> ConservativeSimulation::totals() const {
-    const Totals t = m_solver.totals();
-    return {{"mass", t.mass}, {"momentum", t.momentum}, {"energy", t.energy}};
 }
 
 std::vector<FieldError> ConservativeSimulation::errors() const {

@@ -7,10 +7,6 @@
 
 namespace particula::shallow_water {
 
-ShallowWaterSimulation::ShallowWaterSimulation(
-    Solver solver, ExactSolution exact, std::vector<std::pair<std::string, std::string>> scheme)
-    : m_solver(std::move(solver)), m_exact(std::move(exact)), m_scheme(std::move(scheme)) {}
-
 Curve exact_curve(const ExactSolution &exact, Real lo, Real hi, Real t) {
     Curve c{"exact", Table({"x", "depth", "vx"})};
     const int samples = 2001;
@@ -69,11 +65,6 @@ Snapshot ShallowWaterSimulation::snapshot() const {
     if (m_exact) snap.curves.push_back(exact_curve(m_exact, o.lo, o.hi, s.time()));
     snap.scheme = m_scheme;
     return snap;
-}
-
-std::vector<Total> ShallowWaterSimulation::totals() const {
-    const Totals t = m_solver.totals();
-    return {{"mass", t.mass}, {"momentum", t.momentum}, {"energy", t.energy}};
 }
 
 std::vector<FieldError> ShallowWaterSimulation::errors() const {

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 
+#include "case_run.hpp"
 #include "particula/io/config.hpp"
 #include "particula/methods/shallow_water/factory.hpp"
 #include "particula/methods/shallow_water/simulation.hpp"
@@ -16,26 +17,12 @@ using namespace particula::shallow_water;
 
 namespace {
 
-struct CaseRun {
-    std::unique_ptr<Simulation> sim;
-    Real t_end = 0;
-    const ShallowWaterSimulation &sw() const {
-        return dynamic_cast<const ShallowWaterSimulation &>(*sim);
-    }
-};
+using CaseRun = checks::CaseRun<ShallowWaterSimulation>;
+using checks::advance;
+using checks::count;
 
 CaseRun make(const std::string &name, std::vector<std::string> overrides) {
-    overrides.push_back("shallow_water.scheme=mls");
-    auto cfg = io::Config::from_file(std::string(PARTICULA_SOURCE_DIR) + "/cases/" + name + ".toml",
-                                     overrides);
-    CaseRun r;
-    r.t_end = cfg.real("time.end");
-    r.sim = make_shallow_water(cfg);
-    return r;
-}
-
-void advance(CaseRun &r, Real t) {
-    while (r.sim->time() < t) r.sim->step(t);
+    return checks::make_case<ShallowWaterSimulation>(name, std::move(overrides), "mls");
 }
 
 const FieldError &field(const std::vector<FieldError> &e, const std::string &name) {
@@ -44,17 +31,15 @@ const FieldError &field(const std::vector<FieldError> &e, const std::string &nam
     throw Error("no error for " + name);
 }
 
-std::string count(std::size_t n) { return "particles.count=" + std::to_string(n); }
-
 } // namespace
 
 TEST(ShallowWaterCases, LakeAtRestFor1000Steps) {
     CaseRun r = make("lake_at_rest", {"time.dt=0.002"});
-    const auto x0 = r.sw().solver().x();
-    const auto h0 = r.sw().solver().h();
-    const Real m0 = r.sw().solver().totals().mass;
+    const auto x0 = r.typed().solver().x();
+    const auto h0 = r.typed().solver().h();
+    const Real m0 = r.typed().solver().totals().mass;
     for (int k = 0; k < 1000; ++k) r.sim->step(1e9);
-    const Solver &s = r.sw().solver();
+    const Solver &s = r.typed().solver();
     Real e = 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
         ASSERT_TRUE(std::isfinite(s.h()[i]) && std::isfinite(s.u()[i]));
@@ -71,14 +56,14 @@ TEST(ShallowWaterCases, SimpleWaveSecondOrder) {
     std::vector<Real> l1, drift;
     for (std::size_t n : {100u, 200u, 400u, 800u}) {
         CaseRun r = make("simple_wave", {count(n)});
-        const Real m0 = r.sw().solver().totals().mass;
-        const Real e0 = r.sw().solver().totals().energy;
+        const Real m0 = r.typed().solver().totals().mass;
+        const Real e0 = r.typed().solver().totals().energy;
         advance(r, r.t_end);
         // Smooth flow: the energy changes only by the discretisation error, O(h^2).
-        drift.push_back(std::abs(r.sw().solver().totals().energy / e0 - 1));
+        drift.push_back(std::abs(r.typed().solver().totals().energy / e0 - 1));
         const auto &e = field(r.sim->errors(), "depth");
         ASSERT_TRUE(std::isfinite(e.l1));
-        EXPECT_NEAR(r.sw().solver().totals().mass, m0, 1e-14 * m0);
+        EXPECT_NEAR(r.typed().solver().totals().mass, m0, 1e-14 * m0);
         l1.push_back(e.l1);
         std::printf(
             "simple_wave N=%zu: depth L1 %.4e%s\n", n, e.l1,
@@ -95,12 +80,12 @@ TEST(ShallowWaterCases, SimpleWaveSecondOrder) {
 
 TEST(ShallowWaterCases, ThackerExactUpToTimeIntegration) {
     CaseRun r = make("thacker_bowl", {"time.cfl=0.05"});
-    const Real m0 = r.sw().solver().totals().mass;
+    const Real m0 = r.typed().solver().totals().mass;
     advance(r, r.t_end);
     const auto &e = field(r.sim->errors(), "depth");
     ASSERT_TRUE(std::isfinite(e.linf));
     EXPECT_LT(e.linf, 1e-6);
-    EXPECT_EQ(r.sw().solver().totals().mass, m0);
+    EXPECT_EQ(r.typed().solver().totals().mass, m0);
     std::printf("thacker_bowl after one period (cfl 0.05, RK4): depth Linf %.3e, L1 %.3e, u Linf "
                 "%.3e\n",
                 e.linf, e.l1, field(r.sim->errors(), "u").linf);
@@ -111,9 +96,9 @@ TEST(ShallowWaterCases, StokerConvergesAndPlacesTheBore) {
     std::vector<Real> l1;
     for (std::size_t n : {200u, 400u, 800u}) {
         CaseRun r = make("dam_break_wet", {count(n)});
-        const Real m0 = r.sw().solver().totals().mass, e0 = r.sw().solver().totals().energy;
+        const Real m0 = r.typed().solver().totals().mass, e0 = r.typed().solver().totals().energy;
         advance(r, r.t_end);
-        const Solver &s = r.sw().solver();
+        const Solver &s = r.typed().solver();
         const auto &e = field(r.sim->errors(), "depth");
         ASSERT_TRUE(std::isfinite(e.l1));
         EXPECT_NEAR(s.totals().mass, m0, 1e-14 * m0);
@@ -137,9 +122,9 @@ TEST(ShallowWaterCases, StokerConvergesAndPlacesTheBore) {
 
 TEST(ShallowWaterCases, RitterFrontSpeed) {
     CaseRun r = make("dam_break_dry", {});
-    const Real m0 = r.sw().solver().totals().mass;
+    const Real m0 = r.typed().solver().totals().mass;
     advance(r, r.t_end);
-    const Solver &s = r.sw().solver();
+    const Solver &s = r.typed().solver();
     EXPECT_NEAR(s.totals().mass, m0, 1e-14 * m0);
     const Real g = 9.81, cl = std::sqrt(g * 1.0), t = r.t_end;
     // In the fan sqrt(g h) = (2 c_L - x/t)/3 is linear in x: a least-squares line through the

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <string>
 
+#include "case_run.hpp"
 #include "dam_break_metrics.hpp"
 #include "particula/io/config.hpp"
 #include "particula/methods/shallow_water/conservative_simulation.hpp"
@@ -19,26 +20,12 @@ using namespace particula::shallow_water;
 
 namespace {
 
-struct CaseRun {
-    std::unique_ptr<Simulation> sim;
-    Real t_end = 0;
-    const ConservativeSolver &solver() const {
-        return dynamic_cast<const ConservativeSimulation &>(*sim).solver();
-    }
-};
+using CaseRun = checks::CaseRun<ConservativeSimulation>;
+using checks::advance;
+using checks::count;
 
 CaseRun make(const std::string &name, std::vector<std::string> overrides) {
-    overrides.push_back("shallow_water.scheme=conservative");
-    auto cfg = io::Config::from_file(std::string(PARTICULA_SOURCE_DIR) + "/cases/" + name + ".toml",
-                                     overrides);
-    CaseRun r;
-    r.t_end = cfg.real("time.end");
-    r.sim = make_shallow_water(cfg);
-    return r;
-}
-
-void advance(CaseRun &r, Real t) {
-    while (r.sim->time() < t) r.sim->step(t);
+    return checks::make_case<ConservativeSimulation>(name, std::move(overrides), "conservative");
 }
 
 Real depth_l1(const Simulation &sim) {
@@ -46,8 +33,6 @@ Real depth_l1(const Simulation &sim) {
         if (f.field == "depth") return f.l1;
     return NAN;
 }
-
-std::string count(std::size_t n) { return "particles.count=" + std::to_string(n); }
 
 struct Ratio {
     Real left, right;
@@ -63,9 +48,9 @@ TEST(ShallowWaterConservative, WetDamBreaksPlaceTheBore) {
             CaseRun r =
                 make("dam_break_wet", {count(n), "initial.left.depth=" + std::to_string(q.left),
                                        "initial.right.depth=" + std::to_string(q.right)});
-            const Real m0 = r.solver().totals().mass;
+            const Real m0 = r.typed().solver().totals().mass;
             advance(r, r.t_end);
-            const ConservativeSolver &s = r.solver();
+            const ConservativeSolver &s = r.typed().solver();
             const auto b = checks::measure_bore(rp, q.right, r.t_end, s.centres(), s.depths());
             l1.push_back(depth_l1(*r.sim));
             EXPECT_EQ(s.totals().mass, m0);
@@ -86,7 +71,7 @@ TEST(ShallowWaterConservative, RitterFrontWithinOneSpacing) {
     for (std::size_t n : {400u, 800u}) {
         CaseRun r = make("dam_break_dry", {count(n)});
         advance(r, r.t_end);
-        const ConservativeSolver &s = r.solver();
+        const ConservativeSolver &s = r.typed().solver();
         const Real front = s.interfaces().back(), exact = 2 * std::sqrt(9.81) * r.t_end;
         const Real spacing = s.lengths().back();
         l1.push_back(depth_l1(*r.sim));
@@ -117,7 +102,7 @@ TEST(ShallowWaterConservative, SimpleWaveSecondOrder) {
 TEST(ShallowWaterConservative, LakeAtRestFlatToRoundOff) {
     CaseRun r = make("lake_at_rest", {"time.dt=0.002"});
     for (int k = 0; k < 1000; ++k) r.sim->step(1e9);
-    const ConservativeSolver &s = r.solver();
+    const ConservativeSolver &s = r.typed().solver();
     const auto c = s.centres();
     const auto h = s.depths();
     Real e = 0;

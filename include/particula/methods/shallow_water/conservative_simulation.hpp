@@ -11,27 +11,15 @@
 
 namespace particula::shallow_water {
 
-class ConservativeSimulation : public Simulation {
+class ConservativeSimulation : public SchemeSimulation<ConservativeSolver> {
 public:
     ConservativeSimulation(ConservativeSolver solver, ExactSolution exact,
-                           std::vector<std::pair<std::string, std::string>> scheme_info = {});
+                           SchemeInfo scheme_info = {})
+        : SchemeSimulation(std::move(solver), std::move(exact), std::move(scheme_info)) {}
 
-    int dimension() const override { return 1; }
-    Real time() const override { return m_solver.time(); }
-    std::size_t particle_count() const override { return m_solver.size(); }
-    Real step(Real t_stop) override { return m_solver.step(t_stop); }
     Snapshot snapshot() const override;
-    /// mass, momentum, energy (see ConservativeSolver::totals).
-    std::vector<Total> totals() const override;
     /// "depth" and "u" at the segment centres, weighted by the segment lengths.
     std::vector<FieldError> errors() const override;
-
-    const ConservativeSolver &solver() const { return m_solver; }
-
-private:
-    ConservativeSolver m_solver;
-    ExactSolution m_exact;
-    std::vector<std::pair<std::string, std::string>> m_scheme;
 };
 
 } // namespace particula::shallow_water

@@ -28,30 +28,47 @@ Snapshot particle_snapshot(Real t, Real lo, Real hi, bool periodic, const std::v
                            const std::vector<Real> &m, const std::vector<ParticleId> &ids,
                            const std::function<Real(Real)> &bed);
 
-class ShallowWaterSimulation : public Simulation {
+using SchemeInfo = std::vector<std::pair<std::string, std::string>>;
+
+/// What both schemes' runs share: the solver S (Solver or ConservativeSolver), the exact
+/// solution, the scheme's description for the snapshots, and the driver's calls that only
+/// forward to the solver.
+template <class S>
+class SchemeSimulation : public Simulation {
 public:
-    ShallowWaterSimulation(Solver solver, ExactSolution exact,
-                           std::vector<std::pair<std::string, std::string>> scheme_info = {});
+    SchemeSimulation(S solver, ExactSolution exact, SchemeInfo scheme_info)
+        : m_solver(std::move(solver)), m_exact(std::move(exact)), m_scheme(std::move(scheme_info)) {
+    }
 
     int dimension() const override { return 1; }
     Real time() const override { return m_solver.time(); }
     std::size_t particle_count() const override { return m_solver.size(); }
     Real step(Real t_stop) override { return m_solver.step(t_stop); }
-    Snapshot snapshot() const override;
     /// mass, momentum, energy (see Totals).
-    std::vector<Total> totals() const override;
+    std::vector<Total> totals() const override {
+        const Totals t = m_solver.totals();
+        return {{"mass", t.mass}, {"momentum", t.momentum}, {"energy", t.energy}};
+    }
+
+    const S &solver() const { return m_solver; }
+    bool has_exact() const { return bool(m_exact); }
+
+protected:
+    S m_solver;
+    ExactSolution m_exact;
+    SchemeInfo m_scheme;
+};
+
+class ShallowWaterSimulation : public SchemeSimulation<Solver> {
+public:
+    ShallowWaterSimulation(Solver solver, ExactSolution exact, SchemeInfo scheme_info = {})
+        : SchemeSimulation(std::move(solver), std::move(exact), std::move(scheme_info)) {}
+
+    Snapshot snapshot() const override;
     /// "depth" and "u" against the exact solution at the particles:
     /// L1 = sum_j |e_j| D_j, L2 = (sum_j e_j^2 D_j)^1/2, Linf = max_j |e_j|, with D_j the
     /// particle's Voronoi length (Solver::voronoi_lengths).  Empty without an exact solution.
     std::vector<FieldError> errors() const override;
-
-    const Solver &solver() const { return m_solver; }
-    bool has_exact() const { return bool(m_exact); }
-
-private:
-    Solver m_solver;
-    ExactSolution m_exact;
-    std::vector<std::pair<std::string, std::string>> m_scheme;
 };
 
 } // namespace particula::shallow_water
