@@ -15,7 +15,7 @@ pybind11_add_module(particula_python MODULE NO_EXTRAS ${binding_sources})
 set_target_properties(particula_python PROPERTIES OUTPUT_NAME _particula
                       LIBRARY_OUTPUT_DIRECTORY "${package_dir}")
 target_link_libraries(particula_python PRIVATE particula::run particula::exact
-                      particula::kernels particula::io)
+                      particula::kernels particula::io particula::sph)
 particula_target_options(particula_python)
 
 # The pure-Python part, copied beside the extension (again whenever a file changes).

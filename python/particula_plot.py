@@ -141,13 +141,59 @@ def water_figure(particles, exact):
     return fig
 
 
-def sph_map(particles, field, dim, lo, box, pixels=256):
-    """`field` on a pixel grid over the box (the slice through the middle in 3D) by the
-    normalised SPH interpolant sum_j f_j V_j W_j / sum_j V_j W_j, V_j = m_j / rho_j, with a
-    Wendland C2 shape of support 2 h_j (for the picture only: the normalisation makes it
-    insensitive to the kernel the run used).  Pixels no particle reaches are blank."""
+def particula_package():
+    """The particula package (its SPH interpolant), from the interpreter's path or the build
+    tree that `particula plot` names in PARTICULA_PACKAGE_DIR; None when it cannot be imported."""
+    extra = os.environ.get("PARTICULA_PACKAGE_DIR")
+    if extra and extra not in sys.path:
+        sys.path.insert(0, extra)
+    try:
+        import particula
+    except ImportError:
+        return None
+    return particula if hasattr(particula, "sph") else None
+
+
+def read_scheme(path):
+    """The kernel and the periodic axes of an SPH snapshot (cubic, none when not recorded)."""
+    kernel, periodic = "cubic", []
+    with h5py.File(path, "r") as f:
+        if "HydroScheme" in f and "Kernel" in f["HydroScheme"].attrs:
+            kernel = decoded(np.ravel(f["HydroScheme"].attrs["Kernel"])[0])
+        if "RuntimePars" in f and "PeriodicAxes" in f["RuntimePars"].attrs:
+            periodic = [bool(p) for p in np.ravel(f["RuntimePars"].attrs["PeriodicAxes"])]
+    return kernel, periodic
+
+
+def map_points(dim, lo, box, pixels):
+    """The pixel centres of the map (the slice through the middle in 3D), shape (ny*nx, dim)."""
     nx = pixels
     ny = max(1, int(round(pixels * box[1] / box[0])))
+    xs = lo[0] + (np.arange(nx) + 0.5) * box[0] / nx
+    ys = lo[1] + (np.arange(ny) + 0.5) * box[1] / ny
+    gx, gy = np.meshgrid(xs, ys)
+    cols = [gx.ravel(), gy.ravel()]
+    if dim == 3:
+        cols.append(np.full(gx.size, lo[2] + 0.5 * box[2]))
+    return nx, ny, np.stack(cols, axis=1)
+
+
+def sph_map(particles, field, dim, lo, box, scheme=("cubic", []), pixels=256):
+    """`field` on a pixel grid over the box (the slice through the middle in 3D) by the
+    Shepard-normalised SPH interpolant sum_j f_j V_j W_j / sum_j V_j W_j, V_j = m_j / rho_j,
+    each particle with its own h: the library's (particula.sph.interpolate, with the run's
+    kernel and periodic axes) when the package can be imported, else the same sum in NumPy with a
+    Wendland C2 shape of support 2 h_j (the normalisation makes the picture insensitive to the
+    shape).  Pixels no particle reaches are blank."""
+    nx, ny, points = map_points(dim, lo, box, pixels)
+    lib = particula_package()
+    if lib is not None:
+        pos = np.stack([particles[a] for a in "xyz"[:dim]], axis=1)
+        value, _ = lib.sph.interpolate(pos, particles["m"], particles["rho"], particles["h"],
+                                       particles[field], points, kernel=scheme[0],
+                                       form="shepard", lo=list(lo[:dim]),
+                                       hi=list(lo[:dim] + box[:dim]), periodic=scheme[1])
+        return value.reshape(ny, nx)
     dx, dy = box[0] / nx, box[1] / ny
     num = np.zeros((ny, nx))
     den = np.zeros((ny, nx))
@@ -246,7 +292,7 @@ def plot_snapshot(run_dir, index, requested, title, limits=None):
         fig, ax = plt.subplots(figsize=(6.5, 5.5))
         vmin, vmax = (limits or {}).get(field, (None, None))  # one scale for every frame
         if all(k in particles for k in ("m", "rho", "h")):
-            image = sph_map(particles, field, dim, lo, box)
+            image = sph_map(particles, field, dim, lo, box, read_scheme(h5_path))
             sc = ax.imshow(image, origin="lower", cmap="viridis", vmin=vmin, vmax=vmax,
                            extent=(lo[0], lo[0] + box[0], lo[1], lo[1] + box[1]))
             if dim == 3:

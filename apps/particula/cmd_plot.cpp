@@ -1,4 +1,7 @@
 // particula plot RUN_DIR, and the plot scripts that run and convergence call.
+#include <cstdlib>
+#include <filesystem>
+
 #include <fmt/format.h>
 
 #include "commands.hpp"
@@ -13,6 +16,12 @@ int run_plot_script(const std::string &script, const std::vector<std::string> &a
     std::vector<std::string> argv = {run::python_interpreter(),
                                      (run::python_dir() / script).string()};
     argv.insert(argv.end(), args.begin(), args.end());
+    // The plots interpolate with the library's SPH interpolant when the script can import the
+    // package: tell it where the build tree keeps it (the environment is inherited).
+    std::error_code ec;
+    if (const auto pkg = run::python_package_dir();
+        std::filesystem::is_directory(pkg / "particula", ec))
+        ::setenv("PARTICULA_PACKAGE_DIR", pkg.c_str(), 0);
     if (io::run_program(argv) != 0) {
         fmt::print(stderr,
                    "particula: {} failed (is python3-matplotlib installed? scripts/setup "

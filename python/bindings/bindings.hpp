@@ -6,5 +6,6 @@ namespace particula::python {
 
 void bind_run(pybind11::module_ &m);
 void bind_exact(pybind11::module_ &m);
+void bind_interpolant(pybind11::module_ &m);
 
 } // namespace particula::python

@@ -17,4 +17,5 @@ PYBIND11_MODULE(_particula, m) {
     m.attr("__version__") = particula::run::version();
     particula::python::bind_run(m);
     particula::python::bind_exact(m);
+    particula::python::bind_interpolant(m);
 }

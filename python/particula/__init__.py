@@ -15,7 +15,7 @@ failed), with the messages of the particula program.
 import os as _os
 
 from . import _particula
-from ._particula import Error, InputError, IoError, RunError, __version__, exact, kernels
+from ._particula import Error, InputError, IoError, RunError, __version__, exact, kernels, sph
 from .case import Case, cases, load_case
 from .run import Run, run
 from .simulation import Particles, Simulation
@@ -37,4 +37,4 @@ def methods():
 
 __all__ = ["Case", "Error", "InputError", "IoError", "Particles", "Run", "RunError",
            "Simulation", "Snapshot", "cases", "exact", "kernels", "load_case", "methods", "read",
-           "run", "to_yt", "__version__"]
+           "run", "sph", "to_yt", "__version__"]

@@ -5,4 +5,5 @@ particula_add_module(NAME run DEPENDS particula::core particula::io OpenMP::Open
 target_compile_definitions(particula_run PRIVATE
   PARTICULA_VERSION="${PROJECT_VERSION}"
   PARTICULA_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
-  PARTICULA_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python")
+  PARTICULA_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python"
+  PARTICULA_PACKAGE_DIR="${PROJECT_BINARY_DIR}/python")

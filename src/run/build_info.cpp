@@ -43,6 +43,11 @@ std::filesystem::path python_dir() {
     return data_dir("PARTICULA_PYTHON_DIR", PARTICULA_PYTHON_DIR, "share/particula/python");
 }
 
+std::filesystem::path python_package_dir() {
+    if (const char *env = std::getenv("PARTICULA_PACKAGE_DIR"); env && *env) return env;
+    return PARTICULA_PACKAGE_DIR;
+}
+
 std::string python_interpreter() {
     if (const char *env = std::getenv("PARTICULA_PYTHON"); env && *env) return env;
     if (std::filesystem::exists("/usr/bin/python3")) return "/usr/bin/python3";

@@ -14,6 +14,9 @@ std::filesystem::path cases_dir();
 /// Plot scripts: $PARTICULA_PYTHON_DIR, else the installed share/particula/python, else the
 /// source tree's python/.
 std::filesystem::path python_dir();
+/// Where the build tree puts the Python package particula ($PARTICULA_PACKAGE_DIR overrides it);
+/// an installed package is found on the interpreter's own path.
+std::filesystem::path python_package_dir();
 /// The Python that has Debian's matplotlib: $PARTICULA_PYTHON, else /usr/bin/python3, else python3.
 std::string python_interpreter();
 
