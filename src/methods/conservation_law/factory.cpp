@@ -3,8 +3,6 @@
 #include <array>
 #include <span>
 
-#include <fmt/format.h>
-
 #include "particula/methods/conservation_law/keys.hpp"
 #include "particula/methods/conservation_law/simulation.hpp"
 #include "particula/problems/scalar_problem.hpp"
@@ -29,14 +27,6 @@ std::unique_ptr<Simulation> make_conservation_law(io::Config &cfg) {
         s.d_min = r.real("conservation_law.d_min") * problem.length() / Real(count);
         problem.riemann.reset();
         problem.lax_oleinik.reset();
-    }
-    if (s.shocks != ShockTreatment::merge) {
-        const flux::Curvature c = problem.flux.curvature(problem.u_min, problem.u_max);
-        if (c != flux::Curvature::convex && c != flux::Curvature::concave)
-            r.fail("conservation_law.shocks",
-                   fmt::format("\"{}\" needs a flux convex or concave on the data range "
-                               "[{}, {}]; use \"merge\"",
-                               shock_names().name(s.shocks), problem.u_min, problem.u_max));
     }
     try {
         return std::make_unique<ConservationLawSimulation>(std::move(problem), s, count);

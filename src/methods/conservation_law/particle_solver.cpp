@@ -85,13 +85,28 @@ Real inflection_point(const SolverSettings &s, Real umin, Real umax) {
             "minimum (f''' >= 0); inflection particles are implemented for a maximum of f' "
             "(f''' < 0, as Buckley-Leverett)",
             s.flux.name(), ustar));
-    if (s.shocks != ShockTreatment::merge)
-        throw InputError("conservation law: a flux with an inflection point on the data "
-                         "range needs shocks = \"merge\"");
     if (s.source)
         throw InputError("conservation law: inflection particles are implemented without "
                          "source terms");
     return ustar;
+}
+
+/// The Lax-Oleinik envelope needs one curvature; across an inflection point it still picks the
+/// equal-area jump of every fold when all jumps go one way, as they do for monotone data (the
+/// lower envelope for decreasing data, the upper one for increasing data).
+void check_envelope_data(const SolverSettings &s, const std::vector<Real> &us) {
+    std::vector<Real> v;
+    if (s.left == Boundary::inflow) v.push_back(s.left_value);
+    v.insert(v.end(), us.begin(), us.end());
+    if (s.right == Boundary::inflow) v.push_back(s.right_value);
+    const bool down = std::is_sorted(v.rbegin(), v.rend());
+    const bool up = std::is_sorted(v.begin(), v.end());
+    if ((down || up) && s.left != Boundary::periodic) return;
+    throw InputError(fmt::format(
+        "conservation law: shocks = \"envelope\" with flux '{}' and data on both sides of its "
+        "inflection point needs monotone data on a bounded domain (the Lax-Oleinik envelope "
+        "holds for a convex or concave flux); use shocks = \"shock_particles\" or \"merge\"",
+        s.flux.name()));
 }
 
 void check_source(const SolverSettings &s) {
@@ -119,6 +134,10 @@ ParticleSolver::ParticleSolver(SolverSettings settings, const std::vector<Real> 
         throw InputError(fmt::format("conservation law: flux '{}' is linear on [{}, {}]",
                                      s.flux.name(), umin, umax));
     m_convex = c == flux::Curvature::convex;
+    // Across an inflection point the envelope's side follows the direction of the (monotone)
+    // data instead: its jumps all go down (lower envelope) or all up (upper).
+    if (m_has_inflection && s.shocks == ShockTreatment::envelope)
+        m_convex = std::is_sorted(us.rbegin(), us.rend());
     if (s.source) check_source(s);
     link(xs, us);
     for (const std::size_t i : chain_order()) schedule_pair(i);
@@ -136,6 +155,7 @@ flux::Curvature ParticleSolver::add_inflection_particles(std::vector<Real> &xs,
         throw InputError("conservation law: an inflow value and the data next to it lie on "
                          "different sides of the inflection point of the flux");
     m_has_inflection = true;
+    if (s.shocks == ShockTreatment::envelope) check_envelope_data(s, us);
     // Sect. 6: a particle at u* between any two neighbours on different sides of u*, at the
     // crossing of the piecewise linear data (at the jump itself for a jump).
     std::vector<Real> xi, ui;

@@ -46,13 +46,26 @@ Real ParticleSolver::shock_area(std::size_t i, Real x, Real t) const {
     return (xl - x) * f.average(ul, s.left.u) + (x - xr) * f.average(s.right.u, ur);
 }
 
+Real ParticleSolver::jump_sign(std::size_t i, Real x, Real t) const {
+    // One curvature on the data: a shock is compressive only with IL > IR (convex) or IL < IR
+    // (concave).  Across an inflection point both occur (Oleinik: the chord lies below the
+    // flux for IL < IR, above it for IL > IR), and the states at x tell which.
+    if (!m_has_inflection) return m_convex ? 1 : -1;
+    const flux::Flux &f = m_settings.flux;
+    const ShockParticle &s = m_sp[i];
+    const Characteristic a = left_end(i), b = right_end(i);
+    const Real ul = f.interpolant(x, a.at(t), a.u, s.left.at(t), s.left.u);
+    const Real ur = f.interpolant(x, s.right.at(t), s.right.u, b.at(t), b.u);
+    return ul >= ur ? 1 : -1;
+}
+
 Real ParticleSolver::shock_position(std::size_t i, Real t) const {
     const ShockParticle &s = m_sp[i];
     const Real lo0 = std::max(left_end(i).at(t), s.right.at(t));
     const Real hi0 = std::min(right_end(i).at(t), s.left.at(t));
     if (!(hi0 > lo0)) return lo0;
-    // sigma (W - target) decreases in x.
-    const Real sigma = m_convex ? 1 : -1, goal = s.target(t);
+    // sigma (W - target) decreases in x: dW/dx = IR - IL, the jump across the shock.
+    const Real sigma = jump_sign(i, Real(0.5) * (lo0 + hi0), t), goal = s.target(t);
     auto g = [&](Real x) { return sigma * (shock_area(i, x, t) - goal); };
     Real lo = lo0, hi = hi0, glo = g(lo0), ghi = g(hi0);
     if (glo <= 0) return lo0;
@@ -116,7 +129,6 @@ void ParticleSolver::schedule_shock_pair(std::size_t i) {
         const EventKind kind = gap(t) <= 0 ? EventKind::collision : EventKind::insert;
         m_queue.push({t, kind, i, j, m_version[i], m_version[j]});
     };
-    if (happened(m_t)) return push(m_t);
     // Double the step from a fraction of the time to cross d_max at the fastest speed.
     Real speed = 1;
     for (const std::size_t k : {i, j}) {
@@ -125,6 +137,9 @@ void ParticleSolver::schedule_shock_pair(std::size_t i) {
             speed = std::max({speed, std::abs(m_sp[k].left.c), std::abs(m_sp[k].right.c)});
     }
     Real lo = m_t, dt = Real(1e-3) * d_max / speed;
+    // A pair that starts at one point and separates (the fan at the back of a shock born at
+    // an inflection particle) has no collision now.
+    if (happened(m_t) && (gap(m_t) > 0 || happened(m_t + dt))) return push(m_t);
     for (int k = 0; k < 80; ++k, dt *= 2) {
         const Real hi = m_t + dt;
         if (!happened(hi)) {

@@ -174,6 +174,8 @@ private:
     Characteristic right_end(std::size_t i) const;
     Real shock_area(std::size_t i, Real x, Real t) const; ///< W(x) at time t
     Real shock_position(std::size_t i, Real t) const;
+    /// +1 where the state left of S at x exceeds the right one (W decreases), else -1.
+    Real jump_sign(std::size_t i, Real x, Real t) const;
     Real shock_x(std::size_t i) const; ///< at the current time, cached
     Real pos_at(std::size_t i, Real t) const {
         return is_shock(i) ? shock_position(i, t) : m_X[i] + m_c[i] * t;
