@@ -20,6 +20,10 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
+#include "particula/core/error.hpp"
+
 namespace particula::conservation_law {
 
 ParticleSolver::Characteristic ParticleSolver::left_end(std::size_t i) const {
@@ -96,6 +100,21 @@ Real ParticleSolver::shock_position(std::size_t i, Real t) const {
     return std::abs(glo) < std::abs(ghi) ? lo : hi;
 }
 
+bool ParticleSolver::ghost_emerged(std::size_t i, Real t) const {
+    // W's bracket ends at a ghost when the ghost has come back through the shock: the shock
+    // is then tangent to the characteristics on that side (Oleinik's equality case) and sheds
+    // them, a rarefaction attached to a shock of changing strength.  Only across an inflection
+    // point; with one curvature the Lax condition keeps every ghost beyond its shock.
+    const ShockParticle &s = m_sp[i];
+    if (!m_has_inflection || !is_shock(i) || !(t > s.t0)) return false;
+    const Real xa = left_end(i).at(t), xb = right_end(i).at(t);
+    const Real xl = s.left.at(t), xr = s.right.at(t);
+    if (!(std::min(xb, xl) > std::max(xa, xr))) return false;
+    const Real goal = s.target(t);
+    auto g = [&](Real x) { return jump_sign(i, x, t) * (shock_area(i, x, t) - goal); };
+    return (xr > xa && g(xr) < 0) || (xl < xb && g(xl) > 0);
+}
+
 Real ParticleSolver::shock_x(std::size_t i) const {
     if (m_sx_epoch[i] != m_epoch || m_sx_t[i] != m_t) {
         m_sx[i] = shock_position(i, m_t);
@@ -121,12 +140,13 @@ void ParticleSolver::schedule_shock_pair(std::size_t i) {
     const std::size_t j = m_next[i];
     const Real shift = wraps(i) ? period() : 0, d_max = m_settings.d_max;
     auto gap = [&](Real t) { return pos_at(j, t) + shift - pos_at(i, t); };
+    auto emerged = [&](Real t) { return ghost_emerged(i, t) || ghost_emerged(j, t); };
     auto happened = [&](Real t) {
         const Real g = gap(t);
-        return g <= 0 || g >= d_max;
+        return g <= 0 || g >= d_max || emerged(t);
     };
     auto push = [&](Real t) {
-        const EventKind kind = gap(t) <= 0 ? EventKind::collision : EventKind::insert;
+        const EventKind kind = gap(t) <= 0 || emerged(t) ? EventKind::collision : EventKind::insert;
         m_queue.push({t, kind, i, j, m_version[i], m_version[j]});
     };
     // Double the step from a fraction of the time to cross d_max at the fastest speed.
@@ -260,6 +280,15 @@ void ParticleSolver::settle_shock(std::size_t i) {
 
 void ParticleSolver::shock_collide(std::size_t i) {
     const std::size_t j = m_next[i];
+    for (const std::size_t k : {i, j})
+        if (ghost_emerged(k, m_t))
+            throw InputError(fmt::format(
+                "conservation law: at t = {} the shock particle at x = {} became tangent to the "
+                "characteristics behind it (a rarefaction attached to a shock whose strength "
+                "changes, across the inflection point u = {} of flux '{}'); shocks = "
+                "\"shock_particles\" follows attached rarefactions that are centred (Riemann "
+                "data) only: use shocks = \"merge\" for these data",
+                m_t, pos(k), m_ustar, m_settings.flux.name()));
     if (m_count <= (periodic() ? 4u : 2u)) return;
     if (!is_shock(i) && !is_shock(j))
         create_shock(i);

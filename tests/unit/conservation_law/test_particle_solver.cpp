@@ -95,6 +95,23 @@ INSTANTIATE_TEST_SUITE_P(
                       std::tuple{"buckley_leverett", 0.9, 0.5, "envelope"},
                       std::tuple{"buckley_leverett", 0.9, 0.5, "shock_particles"}));
 
+// Buckley-Leverett Riemann data across the inflection point: the admissible wave is a shock
+// (Oleinik's chord condition) or a shock attached to a rarefaction at the tangency point (Welge).
+// Both tracking treatments are exact: the shock particle keeps the fan behind it and sits where
+// the area is exact; the envelope takes the equal-area jump of the one fold.
+INSTANTIATE_TEST_SUITE_P(
+    BuckleyLeverettAcrossInflection, RiemannExact,
+    ::testing::Values(std::tuple{"buckley_leverett", 1.0, 0.0, "shock_particles"},
+                      std::tuple{"buckley_leverett", 1.0, 0.0, "envelope"},
+                      std::tuple{"buckley_leverett", 0.0, 1.0, "shock_particles"},
+                      std::tuple{"buckley_leverett", 0.0, 1.0, "envelope"},
+                      std::tuple{"buckley_leverett", 0.9, 0.1, "shock_particles"}, // pure shock
+                      std::tuple{"buckley_leverett", 0.9, 0.1, "envelope"},
+                      std::tuple{"buckley_leverett", 0.1, 0.9, "shock_particles"},
+                      std::tuple{"buckley_leverett", 0.1, 0.9, "envelope"},
+                      std::tuple{"buckley_leverett", 0.45, 0.3, "shock_particles"},
+                      std::tuple{"buckley_leverett", 0.45, 0.3, "envelope"}));
+
 TEST(ParticleSolver, PeriodicAreaIsConservedThroughMergesAndInsertions) {
     for (const char *shocks : {"merge", "track", "shock_particles"}) {
         auto sim = make(fmt::format(R"toml(
@@ -248,8 +265,9 @@ count = 100
 }
 
 TEST(ParticleSolver, BadInputIsRejected) {
-    // Inflection particles need the merge treatment; two inflection points are not handled.
-    EXPECT_THROW(make(riemann_case("buckley_leverett", 1.0, 0.0, "track")), particula::InputError);
+    // One inflection point is handled by every treatment (the envelope for monotone data
+    // only: see test_nonconvex.cpp); two are not handled.
+    EXPECT_NO_THROW(make(riemann_case("buckley_leverett", 1.0, 0.0, "track")));
     EXPECT_THROW(make(riemann_case("u^4/4 - u^2/2", 1.0, -1.0, "merge")), particula::InputError);
     EXPECT_THROW(make(R"toml(
 [domain]

@@ -85,8 +85,6 @@ TEST(ConservationLawVerification, AreaConservedInEveryCase) {
          {"burgers_shock", "burgers_rarefaction", "burgers_transonic", "burgers_sine",
           "traffic_redlight", "quartic", "buckley_leverett", "burgers_tent", "burgers_ramp"}) {
         for (const std::string shocks : {"merge", "track", "shock_particles"}) {
-            // Inflection particles (Sect. 6) exist for the merge treatment only.
-            if (name == "buckley_leverett" && shocks != "merge") continue;
             auto sim = make(name, {"conservation_law.shocks=\"" + shocks + "\""});
             auto conserved = [&] { return sim->totals()[sim->totals().size() > 2 ? 1 : 0].second; };
             const Real a0 = conserved();

@@ -176,6 +176,8 @@ private:
     Real shock_position(std::size_t i, Real t) const;
     /// +1 where the state left of S at x exceeds the right one (W decreases), else -1.
     Real jump_sign(std::size_t i, Real x, Real t) const;
+    /// A ghost of shock particle i has come back through it (tangency; see the .cpp).
+    bool ghost_emerged(std::size_t i, Real t) const;
     Real shock_x(std::size_t i) const; ///< at the current time, cached
     Real pos_at(std::size_t i, Real t) const {
         return is_shock(i) ? shock_position(i, t) : m_X[i] + m_c[i] * t;
