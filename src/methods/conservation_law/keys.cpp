@@ -27,9 +27,9 @@ const io::KeyTable &keys() {
             Key::choice("conservation_law.shocks", shock_names(), d.shocks)
                 .doc("shocks: merge colliding particles; envelope (alias track): let them pass "
                      "and take the Lax-Oleinik envelope of the folded chain (flux convex or "
-                     "concave on the data); shock_particles: they become a shock particle with "
-                     "two states at the Rankine-Hugoniot speed that absorbs the particles reaching "
-                     "it (flux convex or concave on the data)"),
+                     "concave on the data, or monotone data across one inflection point); "
+                     "shock_particles: they become a shock particle with two states at the "
+                     "Rankine-Hugoniot speed that absorbs the particles reaching it"),
             // Remark 12 of the paper: h < d_max < 2h keeps the particle count about constant.
             Key::real("conservation_law.d_max", Real(4) / 3, Bounds{1, 2, true, false})
                 .doc("insertion distance in units of h"),
