@@ -9,9 +9,11 @@
 // W(x) = int_x^{x_gl} IL + int_{x_gr}^x IR, the area between A and B is exact, as it is between
 // two characteristics (eq. 8 of Farjoun-Seibold), exactly when W(x_S) grows at the rate
 // F(u_gl) - F(u_gr), F = u f' - f.  So x_S(t) is the root of W(x) = w0 + rate (t - t0), which
-// W decreasing in x (increasing for a concave flux) makes unique; its derivative is the
-// Rankine-Hugoniot condition.  An absorption, a merge or an insertion rebases w0 so that the
-// solution does not change.  Events of a pair with a shock particle (reaching it, or the gap
+// W monotone in x (dW/dx = IR - IL, the jump) makes unique; its derivative is the
+// Rankine-Hugoniot condition.  Across an inflection point the ghost of a shock born at the
+// inflection particle is that particle, so IL is the centred fan and the root cuts it at the
+// tangency point of Oleinik's condition.  An absorption, a merge or an insertion rebases w0 so that
+// the solution does not change.  Events of a pair with a shock particle (reaching it, or the gap
 // reaching d_max) are found by doubling the time step from now until the gap leaves (0, d_max),
 // then bisection to adjacent doubles.
 #include "particula/methods/conservation_law/particle_solver.hpp"

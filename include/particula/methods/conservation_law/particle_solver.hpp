@@ -13,23 +13,25 @@
 //    the area over its two neighbours (eq. 16), marked as a shock particle; before output the
 //    shock is located by conserving the area over [x1, x3] with constant states (Sect. 5).
 //  - envelope (formerly track): colliding particles pass each other and the chain becomes
-//  multivalued; the shocks
-//    are the points where the Lax-Oleinik functional G(x) = int u dx along the chain (exactly the
-//    cumulative signed area) is crossed by a later branch, so each shock carries the left and
-//    right states of the neighbouring interpolants, moves with the Rankine-Hugoniot speed, hides
-//    (absorbs) the particles it overtakes, and shocks that meet become one.  Convex or concave
-//    flux only.
+//    multivalued; the shocks are the points where the Lax-Oleinik functional G(x) = int u dx
+//    along the chain (exactly the cumulative signed area) is crossed by a later branch, so each
+//    shock carries the left and right states of the neighbouring interpolants, moves with the
+//    Rankine-Hugoniot speed, hides (absorbs) the particles it overtakes, and shocks that meet
+//    become one.  Convex or concave flux, or monotone data across one inflection point (all
+//    jumps one way: the lower envelope for decreasing data, the upper for increasing).
 //  - shock_particles: colliding particles become one shock particle carrying a left and a
 //    right state; it moves so that the area between its neighbours is exact (equivalently at
 //    the Rankine-Hugoniot speed of its states), absorbs the particles that reach it, merges with
 //    a shock particle it meets, and turns ordinary when its jump vanishes (particle_solver_
-//    shock_particles.cpp).  Convex or concave flux only.
+//    shock_particles.cpp).  Across an inflection point its states satisfy Oleinik's condition,
+//    tangent on a centred fan behind it (the Welge point of Buckley-Leverett); a shock that
+//    turns tangent with a changing strength stops the run with a message.
 // A flux with one inflection point u* on the data range (Buckley-Leverett; Sect. 6 of the
 // paper) is handled by inflection particles: a particle carrying u* sits between any two
-// neighbours on different sides of u*, so f is convex or concave on every interval.  A
-// collision of an inflection particle is resolved by the special merge of Sect. 6 (Theorem 29),
-// implemented for f'''(u*) < 0, where the inflection particle is the fastest (merge only).
-// Both conserve the total (signed) area to round-off.
+// neighbours on different sides of u*, so f is convex or concave on every interval.  For merge
+// a collision of an inflection particle is resolved by the special merge of Sect. 6 (Theorem
+// 29), implemented for f'''(u*) < 0, where the inflection particle is the fastest; the other
+// treatments treat it as any particle.  All conserve the total (signed) area to round-off.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
