@@ -9,9 +9,11 @@
 // W(x) = int_x^{x_gl} IL + int_{x_gr}^x IR, the area between A and B is exact, as it is between
 // two characteristics (eq. 8 of Farjoun-Seibold), exactly when W(x_S) grows at the rate
 // F(u_gl) - F(u_gr), F = u f' - f.  So x_S(t) is the root of W(x) = w0 + rate (t - t0), which
-// W decreasing in x (increasing for a concave flux) makes unique; its derivative is the
-// Rankine-Hugoniot condition.  An absorption, a merge or an insertion rebases w0 so that the
-// solution does not change.  Events of a pair with a shock particle (reaching it, or the gap
+// W monotone in x (dW/dx = IR - IL, the jump) makes unique; its derivative is the
+// Rankine-Hugoniot condition.  Across an inflection point the ghost of a shock born at the
+// inflection particle is that particle, so IL is the centred fan and the root cuts it at the
+// tangency point of Oleinik's condition.  An absorption, a merge or an insertion rebases w0 so that
+// the solution does not change.  Events of a pair with a shock particle (reaching it, or the gap
 // reaching d_max) are found by doubling the time step from now until the gap leaves (0, d_max),
 // then bisection to adjacent doubles.
 #include "particula/methods/conservation_law/particle_solver.hpp"
@@ -19,6 +21,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include <fmt/format.h>
+
+#include "particula/core/error.hpp"
 
 namespace particula::conservation_law {
 
@@ -46,13 +52,26 @@ Real ParticleSolver::shock_area(std::size_t i, Real x, Real t) const {
     return (xl - x) * f.average(ul, s.left.u) + (x - xr) * f.average(s.right.u, ur);
 }
 
+Real ParticleSolver::jump_sign(std::size_t i, Real x, Real t) const {
+    // One curvature on the data: a shock is compressive only with IL > IR (convex) or IL < IR
+    // (concave).  Across an inflection point both occur (Oleinik: the chord lies below the
+    // flux for IL < IR, above it for IL > IR), and the states at x tell which.
+    if (!m_has_inflection) return m_convex ? 1 : -1;
+    const flux::Flux &f = m_settings.flux;
+    const ShockParticle &s = m_sp[i];
+    const Characteristic a = left_end(i), b = right_end(i);
+    const Real ul = f.interpolant(x, a.at(t), a.u, s.left.at(t), s.left.u);
+    const Real ur = f.interpolant(x, s.right.at(t), s.right.u, b.at(t), b.u);
+    return ul >= ur ? 1 : -1;
+}
+
 Real ParticleSolver::shock_position(std::size_t i, Real t) const {
     const ShockParticle &s = m_sp[i];
     const Real lo0 = std::max(left_end(i).at(t), s.right.at(t));
     const Real hi0 = std::min(right_end(i).at(t), s.left.at(t));
     if (!(hi0 > lo0)) return lo0;
-    // sigma (W - target) decreases in x.
-    const Real sigma = m_convex ? 1 : -1, goal = s.target(t);
+    // sigma (W - target) decreases in x: dW/dx = IR - IL, the jump across the shock.
+    const Real sigma = jump_sign(i, Real(0.5) * (lo0 + hi0), t), goal = s.target(t);
     auto g = [&](Real x) { return sigma * (shock_area(i, x, t) - goal); };
     Real lo = lo0, hi = hi0, glo = g(lo0), ghi = g(hi0);
     if (glo <= 0) return lo0;
@@ -83,6 +102,21 @@ Real ParticleSolver::shock_position(std::size_t i, Real t) const {
     return std::abs(glo) < std::abs(ghi) ? lo : hi;
 }
 
+bool ParticleSolver::ghost_emerged(std::size_t i, Real t) const {
+    // W's bracket ends at a ghost when the ghost has come back through the shock: the shock
+    // is then tangent to the characteristics on that side (Oleinik's equality case) and sheds
+    // them, a rarefaction attached to a shock of changing strength.  Only across an inflection
+    // point; with one curvature the Lax condition keeps every ghost beyond its shock.
+    const ShockParticle &s = m_sp[i];
+    if (!m_has_inflection || !is_shock(i) || !(t > s.t0)) return false;
+    const Real xa = left_end(i).at(t), xb = right_end(i).at(t);
+    const Real xl = s.left.at(t), xr = s.right.at(t);
+    if (!(std::min(xb, xl) > std::max(xa, xr))) return false;
+    const Real goal = s.target(t);
+    auto g = [&](Real x) { return jump_sign(i, x, t) * (shock_area(i, x, t) - goal); };
+    return (xr > xa && g(xr) < 0) || (xl < xb && g(xl) > 0);
+}
+
 Real ParticleSolver::shock_x(std::size_t i) const {
     if (m_sx_epoch[i] != m_epoch || m_sx_t[i] != m_t) {
         m_sx[i] = shock_position(i, m_t);
@@ -108,15 +142,15 @@ void ParticleSolver::schedule_shock_pair(std::size_t i) {
     const std::size_t j = m_next[i];
     const Real shift = wraps(i) ? period() : 0, d_max = m_settings.d_max;
     auto gap = [&](Real t) { return pos_at(j, t) + shift - pos_at(i, t); };
+    auto emerged = [&](Real t) { return ghost_emerged(i, t) || ghost_emerged(j, t); };
     auto happened = [&](Real t) {
         const Real g = gap(t);
-        return g <= 0 || g >= d_max;
+        return g <= 0 || g >= d_max || emerged(t);
     };
     auto push = [&](Real t) {
-        const EventKind kind = gap(t) <= 0 ? EventKind::collision : EventKind::insert;
+        const EventKind kind = gap(t) <= 0 || emerged(t) ? EventKind::collision : EventKind::insert;
         m_queue.push({t, kind, i, j, m_version[i], m_version[j]});
     };
-    if (happened(m_t)) return push(m_t);
     // Double the step from a fraction of the time to cross d_max at the fastest speed.
     Real speed = 1;
     for (const std::size_t k : {i, j}) {
@@ -125,6 +159,9 @@ void ParticleSolver::schedule_shock_pair(std::size_t i) {
             speed = std::max({speed, std::abs(m_sp[k].left.c), std::abs(m_sp[k].right.c)});
     }
     Real lo = m_t, dt = Real(1e-3) * d_max / speed;
+    // A pair that starts at one point and separates (the fan at the back of a shock born at
+    // an inflection particle) has no collision now.
+    if (happened(m_t) && (gap(m_t) > 0 || happened(m_t + dt))) return push(m_t);
     for (int k = 0; k < 80; ++k, dt *= 2) {
         const Real hi = m_t + dt;
         if (!happened(hi)) {
@@ -245,6 +282,15 @@ void ParticleSolver::settle_shock(std::size_t i) {
 
 void ParticleSolver::shock_collide(std::size_t i) {
     const std::size_t j = m_next[i];
+    for (const std::size_t k : {i, j})
+        if (ghost_emerged(k, m_t))
+            throw InputError(fmt::format(
+                "conservation law: at t = {} the shock particle at x = {} became tangent to the "
+                "characteristics behind it (a rarefaction attached to a shock whose strength "
+                "changes, across the inflection point u = {} of flux '{}'); shocks = "
+                "\"shock_particles\" follows attached rarefactions that are centred (Riemann "
+                "data) only: use shocks = \"merge\" for these data",
+                m_t, pos(k), m_ustar, m_settings.flux.name()));
     if (m_count <= (periodic() ? 4u : 2u)) return;
     if (!is_shock(i) && !is_shock(j))
         create_shock(i);
