@@ -2,10 +2,12 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include "commands.hpp"
 #include "particula/core/error.hpp"
@@ -31,10 +33,32 @@ void add_case_options(CLI::App *cmd, particula::cli::CaseOptions &opt, bool outp
         ->check(CLI::Range(1, 4096));
 }
 
+// GCC's OpenMP runtime reads its wait policy once, when it is loaded (before main): by default
+// an idle thread spins for some milliseconds before it sleeps, and on a machine busy with other
+// work the spinning threads take the cores from the ones that compute. Unless the user chose a
+// policy, the program starts itself again with the passive one (idle threads sleep at once).
+void wait_passively(char **argv) {
+    if (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr)
+        return;
+    if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
+    execv("/proc/self/exe", argv); // returns only if it failed: go on with the spinning policy
+}
+
+/// One line on stderr when more threads are asked for than there are cores.
+void warn_threads(int threads) {
+    const int cores = omp_get_num_procs();
+    if (threads <= cores) return;
+    fmt::print(stderr,
+               "particula: warning: --threads {} exceeds the {} cores available: the threads "
+               "will take turns on them and wait for each other\n",
+               threads, cores);
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
     using namespace particula;
+    wait_passively(argv);
     CLI::App app{"particula: particle methods for partial differential equations\n"
                  "(characteristic particles, conservative particles for scalar conservation laws,\n"
                  "shallow water with moving least squares, smoothed particle hydrodynamics)"};
@@ -83,7 +107,10 @@ int main(int argc, char **argv) {
 
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    if (opt.threads > 0) omp_set_num_threads(opt.threads);
+    if (opt.threads > 0) {
+        warn_threads(opt.threads);
+        omp_set_num_threads(opt.threads);
+    }
     try {
         if (app.got_subcommand("list")) return cli::cmd_list();
         if (app.got_subcommand(run_cmd)) return cli::cmd_run(opt, plot, g_stop);

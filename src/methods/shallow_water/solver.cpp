@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include "particula/core/error.hpp"
+#include "particula/core/threads.hpp"
 #include "particula/mls/neighbours.hpp"
 
 namespace particula::shallow_water {
@@ -185,8 +186,9 @@ void Solver::rhs(const std::vector<Real> &y, std::vector<Real> &dydt) {
     dydt.resize(3 * n);
     const std::size_t ne = m_ex.size();
     // The fits are independent: threads share the particles, each with its own work arrays, and
-    // every particle's result is the same whatever the thread count.
-    const int threads = n >= parallel_threshold ? omp_get_max_threads() : 1;
+    // every particle's result is the same whatever the thread count. A thread per
+    // parallel_threshold fits (a millisecond or two of work) at most.
+    const int threads = loop_threads(n, parallel_threshold);
     while (m_work.size() < std::size_t(threads))
         m_work.push_back(Workspace{mls::Fitter<1>(m_opt.fit), {}, {}});
     std::exception_ptr error;

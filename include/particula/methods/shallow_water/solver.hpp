@@ -113,7 +113,7 @@ private:
         mls::Stencil<1> stencil;
         std::vector<Vec<1>> off;
     };
-    /// Below this many particles the fits run on one thread.
+    /// The fits take one thread per this many particles (one thread below it).
     static constexpr std::size_t parallel_threshold = 2048;
     void fit_window(Workspace &ws, const mls::Window &w, std::size_t p, std::size_t i,
                     const std::vector<Real> &y) const;

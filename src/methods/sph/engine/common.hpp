@@ -5,14 +5,30 @@
 #include <cmath>
 #include <cstddef>
 
+#include "particula/core/threads.hpp"
 #include "particula/core/types.hpp"
 
 namespace particula::sph::engine {
 
-/// Below this many particles the pair loops run on one thread (the fork costs more).
-inline constexpr std::size_t parallel_threshold = 1024;
-/// The same for the loops with a few operations per particle (kicks, maxima, the EOS).
-inline constexpr std::size_t light_threshold = 16384;
+/// A pair loop (density, forces) takes one thread per this many neighbour pairs: at some ten
+/// nanoseconds a pair, about a millisecond of work, so that a fork, a barrier and a thread
+/// descheduled by other work on the machine cost little beside it.
+inline constexpr std::size_t pairs_per_thread = 100000;
+/// The neighbours of a particle within the kernel support at the usual smoothing length
+/// (h = 1.2 spacings, support 2 h): 2 * 2.4 in 1D, pi * 2.4^2 in 2D, 4/3 pi * 2.4^3 in 3D.
+template <int D>
+inline constexpr std::size_t typical_neighbours = D == 1 ? 5 : (D == 2 ? 18 : 58);
+/// The loops with a few operations per particle (kicks, maxima, the EOS, reordering) take one
+/// thread per this many particles (again about a millisecond of work each).
+inline constexpr std::size_t light_per_thread = 131072;
+
+/// Threads for a pair loop over n particles.
+template <int D>
+int pair_loop_threads(std::size_t n) {
+    return loop_threads(n * typical_neighbours<D>, pairs_per_thread);
+}
+/// Threads for a light loop over n particles.
+inline int light_loop_threads(std::size_t n) { return loop_threads(n, light_per_thread); }
 /// The density loop gathers candidates within support * gather_factor * h, so that the h-rho
 /// solve can grow h by this much without a new query (h is predicted, so it rarely needs to);
 /// particles with h above gather_factor times the median go to the coarse grid, so that every

@@ -47,7 +47,7 @@ public:
         const bool usable = total == m_n && m_set.verlet_skin > 0;
         m_plan =
             m_cache.plan_verlet(std::span<const Vec<D>>(m_p.x.data(), m_n), m_box, usable,
-                                m_set.verlet_skin * K::support * h_cell, m_n > light_threshold);
+                                m_set.verlet_skin * K::support * h_cell, light_loop_threads(m_n));
         stats.lists_rebuilt = stats.lists_rebuilt || m_plan.rebuild;
         stats.lists_reused = stats.lists_reused || m_plan.reuse;
         m_search_h = search_h;
@@ -58,7 +58,7 @@ public:
         const std::uint32_t *walk = m_cache.walk();
         const int chunk = NeighbourCache<D, S>::pair_chunk(m_n);
         const auto n = static_cast<std::ptrdiff_t>(m_n);
-#pragma omp parallel reduction(+ : pairs, iterations) if (m_n > parallel_threshold)
+#pragma omp parallel reduction(+ : pairs, iterations) num_threads(pair_loop_threads <D>(m_n))
         {
             const auto thread = std::size_t(omp_get_thread_num());
             m_cache.begin_thread(thread, m_plan.rebuild);

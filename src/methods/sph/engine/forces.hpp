@@ -69,7 +69,7 @@ public:
         const auto n = static_cast<std::ptrdiff_t>(m_n);
         const std::uint32_t *walk = m_cache.walk();
         const int chunk = NeighbourCache<D, S>::pair_chunk(m_n);
-#pragma omp parallel reduction(+ : pairs, queries) reduction(min : dt_min) if (m_n > parallel_threshold)
+#pragma omp parallel reduction(+ : pairs, queries) reduction(min : dt_min) num_threads(pair_loop_threads<D>(m_n))
         {
             auto &c = m_cache.scratch(std::size_t(omp_get_thread_num()));
 #pragma omp for schedule(dynamic, chunk)
@@ -102,7 +102,7 @@ private:
         const bool ideal = m_set.eos == Eos::ideal;
         m_pair.resize(total);
         const auto n_total = static_cast<std::ptrdiff_t>(total);
-#pragma omp parallel for schedule(static) if (m_n > light_threshold)
+#pragma omp parallel for schedule(static) num_threads(light_loop_threads(m_n))
         for (std::ptrdiff_t ii = 0; ii < n_total; ++ii) {
             const auto i = std::size_t(ii);
             const Real rho = m_p.rho[i];

@@ -60,13 +60,13 @@ public:
     /// half the skin is used up and after a reordering; not used with mirror particles (their
     /// set changes every step).
     VerletPlan plan_verlet(std::span<const Vec<D>> x, const Box<D> &box, bool usable,
-                           Real skin_length, bool parallel) {
+                           Real skin_length, int threads) {
         VerletPlan plan;
         const std::size_t n = x.size();
         if (usable && m_verlet_valid) {
             Real max_disp = 0;
             const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) reduction(max : max_disp) if (parallel)
+#pragma omp parallel for schedule(static) reduction(max : max_disp) num_threads(threads)
             for (std::ptrdiff_t i = 0; i < count; ++i) {
                 const auto k = std::size_t(i);
                 max_disp = std::max(max_disp, norm2(box.separation(x[k], m_x_ref[k])));

@@ -95,7 +95,7 @@ void adopt(Column<T, Roles> &col, std::vector<T> &&values) {
 /// Reorders the real particles, new[i] = old[perm[i]], in every sorted column (the half-step
 /// columns are empty before the first step and stay so).
 template <int D>
-void reorder(Particles<D> &p, const std::vector<std::size_t> &perm, bool parallel) {
+void reorder(Particles<D> &p, const std::vector<std::size_t> &perm, int threads) {
     const std::size_t n = perm.size();
     p.for_each_column([&](auto &col) {
         if constexpr ((roles_of<decltype(col)> & sorted) != 0) {
@@ -104,7 +104,7 @@ void reorder(Particles<D> &p, const std::vector<std::size_t> &perm, bool paralle
             using T = typename std::remove_cvref_t<decltype(col)>::value_type;
             std::vector<T> out(n);
             const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (parallel)
+#pragma omp parallel for schedule(static) num_threads(threads)
             for (std::ptrdiff_t i = 0; i < count; ++i)
                 out[std::size_t(i)] = col[perm[std::size_t(i)]];
             col.swap(out);
@@ -139,7 +139,8 @@ template <int D>
 Real max_h(const Particles<D> &p, std::size_t count) {
     Real hmax = 0;
     const auto n = static_cast<std::ptrdiff_t>(count);
-#pragma omp parallel for schedule(static) reduction(max : hmax) if (count > light_threshold)
+#pragma omp parallel for schedule(static) reduction(max                                            \
+                                                    : hmax) num_threads(light_loop_threads(count))
     for (std::ptrdiff_t i = 0; i < n; ++i) hmax = std::max(hmax, p.h[std::size_t(i)]);
     return hmax;
 }

@@ -303,7 +303,7 @@ void Solver<D, K, S>::thermodynamics() {
     m_p.visc.resize(total);
     const bool balsara = m_set.balsara && D > 1;
     const auto n = static_cast<std::ptrdiff_t>(m_n);
-#pragma omp parallel for schedule(static) if (m_n > engine::light_threshold)
+#pragma omp parallel for schedule(static) num_threads(engine::light_loop_threads(m_n))
     for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
         const auto i = std::size_t(ii);
         m_p.p[i] = m_eos.pressure(m_p.rho[i], m_p.e[i]);
@@ -323,7 +323,7 @@ void Solver<D, K, S>::sort_by_cell() {
         if (k < m_n) perm.push_back(k);
     if (perm.size() != m_n) return;
     m_cache.invalidate();
-    engine::reorder(m_p, perm, m_n > engine::light_threshold);
+    engine::reorder(m_p, perm, engine::light_loop_threads(m_n));
 }
 
 template <int D, class K, class S>
@@ -344,7 +344,9 @@ void Solver<D, K, S>::check_finite() const {
     // The lowest index with a bad value, so that the message does not depend on threads.
     std::size_t first = m_n;
     const auto n = static_cast<std::ptrdiff_t>(m_n);
-#pragma omp parallel for schedule(static) reduction(min : first) if (m_n > engine::light_threshold)
+#pragma omp parallel for schedule(static) reduction(min                                            \
+                                                    : first)                                       \
+    num_threads(engine::light_loop_threads(m_n))
     for (std::ptrdiff_t ii = 0; ii < n; ++ii)
         if (bad_field(std::size_t(ii)) != nullptr) first = std::min(first, std::size_t(ii));
     if (first < m_n)

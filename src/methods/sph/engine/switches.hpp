@@ -25,7 +25,7 @@ inline Real balsara_factor(Real divv, Real curlv, Real c, Real h) {
 template <int D, class K>
 void update_conductivity(const Settings &set, Particles<D> &p, std::size_t n, Real dt) {
     const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (n > light_threshold)
+#pragma omp parallel for schedule(static) num_threads(light_loop_threads(n))
     for (std::ptrdiff_t ii = 0; ii < count; ++ii) {
         const auto i = std::size_t(ii);
         const Real H = K::support * p.h[i];
@@ -41,7 +41,7 @@ template <int D>
 void update_viscosity(const Settings &set, Particles<D> &p, std::size_t n, Real dt) {
     const Real amax = set.alpha, amin = set.alpha_min;
     const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (n > light_threshold)
+#pragma omp parallel for schedule(static) num_threads(light_loop_threads(n))
     for (std::ptrdiff_t ii = 0; ii < count; ++ii) {
         const auto i = std::size_t(ii);
         const Real tau = p.h[i] / (set.decay_length * std::max(p.c[i], Real(1e-300)));

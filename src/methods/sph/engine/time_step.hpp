@@ -43,7 +43,7 @@ void kick_drift(Particles<D> &p, std::size_t n, Real dt, bool evolve_e,
     p.e_half.resize(n);
     const bool predict_h = p.divv.size() == n;
     const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (n > light_threshold)
+#pragma omp parallel for schedule(static) num_threads(light_loop_threads(n))
     for (std::ptrdiff_t ii = 0; ii < count; ++ii) {
         const auto i = std::size_t(ii);
         p.v_half[i] = p.v[i] + half * p.a[i];
@@ -80,7 +80,7 @@ template <int D>
 void kick(Particles<D> &p, std::size_t n, Real dt, bool evolve_e) {
     const Real half = Real(0.5) * dt;
     const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (n > light_threshold)
+#pragma omp parallel for schedule(static) num_threads(light_loop_threads(n))
     for (std::ptrdiff_t ii = 0; ii < count; ++ii) {
         const auto i = std::size_t(ii);
         p.v[i] = p.v_half[i] + half * p.a[i];
