@@ -130,7 +130,7 @@ TEST(SphSolver, ResultsIndependentOfThreadCount) {
         Settings s;
         s.viscosity_switch = ViscositySwitch::morris_monaghan;
         s.balsara = true;
-        CubicSolver<2> sim(random_flow<2>(40, Lattice::cubic, 5), s); // above the threshold
+        CubicSolver<2> sim(random_flow<2>(40, Lattice::cubic, 5), s);
         for (int k = 0; k < 20; ++k) sim.step(1.0);
         return std::vector<Vec<2>>(sim.x().begin(), sim.x().end());
     };
@@ -139,6 +139,25 @@ TEST(SphSolver, ResultsIndependentOfThreadCount) {
     ASSERT_EQ(one.size(), two.size());
     for (std::size_t i = 0; i < one.size(); ++i)
         for (int a = 0; a < 2; ++a) EXPECT_EQ(one[i][a], two[i][a]) << i;
+}
+
+TEST(SphSolver, ResultsIndependentOfThreadCountInSharedLoops) {
+    // The same in 3D with 16^3 particles, where the pair loops really take two threads (one
+    // per engine::pairs_per_thread neighbour pairs); the 2D test above runs on one at 40^2.
+    auto run = [](int threads) {
+        omp_set_num_threads(threads);
+        EXPECT_EQ(engine::pair_loop_threads<3>(16 * 16 * 16), threads);
+        Settings s;
+        s.balsara = true;
+        CubicSolver<3> sim(random_flow<3>(16, Lattice::cubic, 7), s);
+        for (int k = 0; k < 5; ++k) sim.step(1.0);
+        return std::vector<Vec<3>>(sim.x().begin(), sim.x().end());
+    };
+    const auto one = run(1), two = run(2);
+    omp_set_num_threads(omp_get_num_procs());
+    ASSERT_EQ(one.size(), two.size());
+    for (std::size_t i = 0; i < one.size(); ++i)
+        for (int a = 0; a < 3; ++a) EXPECT_EQ(one[i][a], two[i][a]) << i;
 }
 
 TEST(SphSolver, VerletListsGiveTheFreshQueryResults) {
