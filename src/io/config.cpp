@@ -12,12 +12,13 @@
 #include <toml.hpp>
 
 #include "particula/io/keys.hpp"
+#include "toml_writer.hpp"
 
 namespace particula::io {
 
 namespace {
 
-using Value = toml::basic_value<toml::discard_comments, std::map, std::vector>;
+using Value = TomlValue;
 
 std::vector<std::string> split_key(std::string_view key) {
     std::vector<std::string> parts;
@@ -510,7 +511,7 @@ std::string Config::resolved_toml() const {
     std::ostringstream out;
     out << "# Resolved configuration of " << m_impl->source
         << ": every key the run read, defaults included.\n";
-    out << m_impl->resolved;
+    out << write_toml(m_impl->resolved);
     return out.str();
 }
 

@@ -10,3 +10,12 @@ add_test(NAME cli.docs_keys COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/test_do
          $<TARGET_FILE:particula> "${PROJECT_SOURCE_DIR}")
 set_tests_properties(cli.errors cli.main_job cli.main_job_sod cli.plot_paths cli.yt cli.keys
                      cli.docs_keys PROPERTIES LABELS unit TIMEOUT 300)
+# One test per built-in case: its resolved case.toml reproduces the run bit for bit.
+file(GLOB particula_cases CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/cases/*.toml")
+foreach(case_file IN LISTS particula_cases)
+    get_filename_component(case_name "${case_file}" NAME_WE)
+    add_test(NAME cli.resolved_case.${case_name}
+             COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_resolved_case.sh"
+                     $<TARGET_FILE:particula> ${case_name})
+    set_tests_properties(cli.resolved_case.${case_name} PROPERTIES LABELS unit TIMEOUT 120)
+endforeach()

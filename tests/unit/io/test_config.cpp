@@ -1,6 +1,7 @@
 #include "particula/io/config.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <numbers>
 
@@ -129,4 +130,23 @@ TEST(Config, BoundsDescribeThemselves) {
     EXPECT_TRUE(Bounds::positive().contains(1e-300));
     EXPECT_FALSE(Bounds::positive().contains(0));
     EXPECT_FALSE(Bounds::any().contains(std::nan("")));
+}
+
+TEST(Config, TheResolvedFileReadsBackToTheSameDoubles) {
+    // Numbers that six significant digits would round: 5/3, 4/3, 0.1 + 0.2, tiny and huge ones.
+    const std::vector<double> values = {
+        5.0 / 3.0, 4.0 / 3.0, 0.1 + 0.2,           1e-300, 1.7976931348623157e308, -2.5e-320,
+        100.0,     -0.0,      123456789012345678.0};
+    Config c = Config::from_string("", "t.toml");
+    for (std::size_t i = 0; i < values.size(); ++i)
+        EXPECT_EQ(c.real("a.v" + std::to_string(i), values[i]), values[i]);
+    c.string("a.s", std::string("quote \" backslash \\ tab \t newline \n"));
+    c.integer("b.n", std::int64_t(-9223372036854775807LL));
+    Config back = Config::from_string(c.resolved_toml(), "resolved.toml");
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const double r = back.real("a.v" + std::to_string(i));
+        EXPECT_EQ(std::memcmp(&r, &values[i], sizeof r), 0) << i << ": " << c.resolved_toml();
+    }
+    EXPECT_EQ(back.string("a.s"), "quote \" backslash \\ tab \t newline \n");
+    EXPECT_EQ(back.integer("b.n"), -9223372036854775807LL);
 }
