@@ -7,7 +7,7 @@
 
 namespace particula::cli {
 
-int cmd_run(const CaseOptions &opt, bool plot, const std::atomic<bool> &stop) {
+int cmd_run(const CaseOptions &opt, bool plot, Interrupt &interrupt) {
     const auto file = resolve_case(opt.case_or_file);
     // Everything is validated before anything is written.
     run::PreparedRun prepared = run::prepare(io::Config::from_file(file, opt.overrides));
@@ -20,12 +20,14 @@ int cmd_run(const CaseOptions &opt, bool plot, const std::atomic<bool> &stop) {
     run::RunOptions options;
     options.output_dir = out;
     options.threads = opt.threads;
-    options.stop = &stop;
+    options.stop = &interrupt.stop;
+    interrupt.polled.store(true); // from here a signal stops the loop, which writes the state
     const run::RunSummary summary = run::execute(prepared, options);
+    interrupt.polled.store(false);
     if (summary.interrupted) {
         fmt::print(stderr, "particula: interrupted at t = {:.6g}; the state reached is in {}\n",
                    summary.outputs.back().time, out.string());
-        return 130;
+        return 128 + interrupt.signal.load();
     }
     fmt::print(stderr, "particula: {} steps in {}; {} snapshots in {}\n", summary.steps,
                run::format_duration(summary.wall_seconds), summary.outputs.size(), out.string());

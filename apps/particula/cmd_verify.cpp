@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "particula/core/error.hpp"
 #include "particula/io/config.hpp"
 #include "particula/run/runner.hpp"
 
@@ -9,6 +10,11 @@ namespace particula::cli {
 int cmd_verify(const CaseOptions &opt) {
     const auto file = resolve_case(opt.case_or_file);
     run::PreparedRun prepared = run::prepare(io::Config::from_file(file, opt.overrides));
+    // Say so before running: a case without an exact solution has no errors, even at t = 0.
+    if (prepared.sim->errors().empty())
+        throw InputError(fmt::format(
+            "{}: no exact solution is known for this case: nothing to verify (use 'particula run')",
+            prepared.config.name()));
     run::RunOptions options;
     if (!opt.output.empty()) {
         run::check_output_dir(opt.output);
@@ -25,8 +31,7 @@ int cmd_verify(const CaseOptions &opt) {
                        e.l1, e.l2, e.linf);
         }
     if (!any) {
-        fmt::print(stderr, "particula: {}: no exact solution is known for this case\n",
-                   prepared.config.name());
+        fmt::print(stderr, "particula: {}: no errors were computed\n", prepared.config.name());
         return 1;
     }
     fmt::print("\ntotals:\n");

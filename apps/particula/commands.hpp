@@ -26,8 +26,19 @@ int run_plot_script(const std::string &script, const std::vector<std::string> &a
 /// Run the plot script over a run directory; returns 0 or 1 as run_plot_script.
 int plot_run_directory(const std::filesystem::path &dir);
 
+/// What the SIGINT/SIGTERM handler tells the program. While `polled` is false (setting up, a
+/// verify or convergence study, a plot) a signal ends the program at once with 128 + signal, as
+/// shells expect; while a run loop polls `stop`, the loop stops at the next step and writes the
+/// state reached.
+struct Interrupt {
+    std::atomic<bool> stop{false};
+    std::atomic<bool> polled{false};
+    std::atomic<int> signal{0};
+};
+
 int cmd_list();
-int cmd_run(const CaseOptions &opt, bool plot, const std::atomic<bool> &stop);
+/// Returns 128 + the signal when interrupted (130 for SIGINT, 143 for SIGTERM).
+int cmd_run(const CaseOptions &opt, bool plot, Interrupt &interrupt);
 int cmd_verify(const CaseOptions &opt);
 int cmd_convergence(const CaseOptions &opt, int levels);
 int cmd_plot(const std::string &run_dir);

@@ -2,10 +2,14 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <new>
+#include <stdexcept>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include "commands.hpp"
 #include "particula/core/error.hpp"
@@ -13,10 +17,19 @@
 
 namespace {
 
-// The one piece of global state: a signal handler can only talk through a global flag.
-std::atomic<bool> g_stop{false};
+// The one piece of global state: a signal handler can only talk through globals.
+particula::cli::Interrupt g_interrupt;
 
-extern "C" void on_signal(int) { g_stop.store(true); }
+extern "C" void on_signal(int sig) {
+    g_interrupt.signal.store(sig);
+    g_interrupt.stop.store(true);
+    if (!g_interrupt.polled.load()) {
+        // Nothing polls the flag: end now (only async-signal-safe calls here).
+        constexpr char msg[] = "particula: interrupted\n";
+        [[maybe_unused]] const auto n = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+        ::_exit(128 + sig);
+    }
+}
 
 void add_case_options(CLI::App *cmd, particula::cli::CaseOptions &opt, bool output = true) {
     cmd->add_option("case", opt.case_or_file,
@@ -86,7 +99,7 @@ int main(int argc, char **argv) {
     if (opt.threads > 0) omp_set_num_threads(opt.threads);
     try {
         if (app.got_subcommand("list")) return cli::cmd_list();
-        if (app.got_subcommand(run_cmd)) return cli::cmd_run(opt, plot, g_stop);
+        if (app.got_subcommand(run_cmd)) return cli::cmd_run(opt, plot, g_interrupt);
         if (app.got_subcommand(verify_cmd)) return cli::cmd_verify(opt);
         if (app.got_subcommand(conv_cmd)) return cli::cmd_convergence(opt, levels);
         if (app.got_subcommand(plot_cmd)) return cli::cmd_plot(run_dir);
@@ -100,6 +113,19 @@ int main(int argc, char **argv) {
     } catch (const Error &e) {
         fmt::print(stderr, "particula: error: {}\n", e.what());
         return 1;
+    } catch (const std::filesystem::filesystem_error &e) {
+        // A path the system refuses (a name longer than NAME_MAX, a path beyond PATH_MAX, a
+        // directory that cannot be listed): the input names it.
+        fmt::print(stderr, "particula: error: {}: {}\n", e.path1().string(), e.code().message());
+        return 2;
+    } catch (const std::bad_alloc &) {
+        fmt::print(stderr, "particula: error: not enough memory for this case (make it smaller, "
+                           "e.g. particles.count)\n");
+        return 2;
+    } catch (const std::length_error &e) {
+        fmt::print(stderr, "particula: error: a size derived from the case is too large ({})\n",
+                   e.what());
+        return 2;
     }
     return 0;
 }

@@ -1,5 +1,6 @@
 #include "particula/io/atomic_file.hpp"
 
+#include <cerrno>
 #include <fstream>
 #include <system_error>
 
@@ -25,7 +26,8 @@ void write_atomically(const std::filesystem::path &target,
     std::error_code ec;
     fs::rename(tmp, target, ec);
     if (ec) {
-        fs::remove(tmp, ec);
+        std::error_code ignored; // removing the temporary must not overwrite the rename's error
+        fs::remove(tmp, ignored);
         throw IoError(fmt::format("{}: cannot write: {}", target.string(), ec.message()));
     }
 }
@@ -33,10 +35,14 @@ void write_atomically(const std::filesystem::path &target,
 void write_text_atomically(const std::filesystem::path &target, std::string_view text) {
     write_atomically(target, [&](const std::filesystem::path &tmp) {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw IoError(fmt::format("{}: cannot open for writing", target.string()));
+        if (!out)
+            throw IoError(fmt::format("{}: cannot open for writing: {}", target.string(),
+                                      std::generic_category().message(errno)));
         out.write(text.data(), static_cast<std::streamsize>(text.size()));
         out.close();
-        if (!out) throw IoError(fmt::format("{}: write failed", target.string()));
+        if (!out)
+            throw IoError(fmt::format("{}: write failed: {}", target.string(),
+                                      std::generic_category().message(errno)));
     });
 }
 

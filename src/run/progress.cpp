@@ -1,6 +1,7 @@
 #include "particula/run/progress.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 
 #include <fmt/format.h>
@@ -9,9 +10,11 @@
 namespace particula::run {
 
 std::string format_duration(double s) {
+    if (!(s < 1e12)) return "more than 30000 years"; // also NaN: no integer conversion overflows
     if (s < 60) return fmt::format("{:.1f} s", s);
-    if (s < 3600) return fmt::format("{} min {:02} s", int(s / 60), int(s) % 60);
-    return fmt::format("{} h {:02} min", int(s / 3600), (int(s) % 3600) / 60);
+    const auto whole = static_cast<std::int64_t>(s);
+    if (s < 3600) return fmt::format("{} min {:02} s", whole / 60, whole % 60);
+    return fmt::format("{} h {:02} min", whole / 3600, (whole % 3600) / 60);
 }
 
 Progress::Progress(std::string label, Real t_start, Real t_end, bool enabled)

@@ -1,10 +1,16 @@
 #include "particula/run/run_directory.hpp"
 
+#include <cerrno>
 #include <chrono>
 #include <ctime>
+#include <system_error>
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
+#include <unistd.h>
 
+#include "particula/core/error.hpp"
 #include "particula/io/atomic_file.hpp"
 #include "particula/io/csv.hpp"
 #include "particula/run/build_info.hpp"
@@ -60,14 +66,37 @@ bool is_run_output(const std::string &name) {
 
 } // namespace
 
+DirectoryLock::DirectoryLock(const fs::path &dir) {
+    fs::create_directories(dir);
+    const fs::path file = dir / ".lock";
+    m_fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (m_fd < 0)
+        throw InputError(fmt::format("--output {}: cannot create the lock file: {}", dir.string(),
+                                     std::generic_category().message(errno)));
+    if (::flock(m_fd, LOCK_EX | LOCK_NB) != 0) {
+        const int err = errno;
+        ::close(m_fd);
+        m_fd = -1;
+        throw InputError(
+            err == EWOULDBLOCK
+                ? fmt::format("--output {}: another run is writing into this directory",
+                              dir.string())
+                : fmt::format("--output {}: cannot lock the directory: {}", dir.string(),
+                              std::generic_category().message(err)));
+    }
+}
+
+DirectoryLock::~DirectoryLock() {
+    if (m_fd >= 0) ::close(m_fd);
+}
+
 RunDirectory::RunDirectory(fs::path dir, std::string case_name, std::string method,
                            std::string resolved_case, int threads,
                            const std::vector<io::WriterFactory> &writers)
-    : m_dir(std::move(dir)), m_info{std::move(method),        std::move(case_name),
-                                    std::move(resolved_case), version(),
-                                    git_revision(),           compiler()},
+    : m_dir(std::move(dir)),
+      m_lock(m_dir), m_info{std::move(method), std::move(case_name), std::move(resolved_case),
+                            version(),         git_revision(),       compiler()},
       m_threads(threads), m_started(now_iso()) {
-    fs::create_directories(m_dir);
     // A previous run's outputs would mix with this one's: remove them (only in a run directory).
     if (fs::exists(m_dir / "run.json"))
         for (const auto &entry : fs::directory_iterator(m_dir))

@@ -49,6 +49,15 @@ expect_input_error "TOML syntax" "bad.toml" run "$tmp/bad.toml" "${o[@]}"
 expect_input_error "unwritable output" "/proc/particula" run $case --output /proc/particula/out
 expect_input_error "missing argument" "case" run
 expect_input_error "bad option value" "threads" run $case "${o[@]}" --threads -3
+long=$(printf 'n%.0s' $(seq 300)) # longer than NAME_MAX
+expect_input_error "output name beyond NAME_MAX" "File name too long" run $case --output "$tmp/$long"
+expect_input_error "case name beyond NAME_MAX" "File name too long" run "$tmp/$long.toml" "${o[@]}"
+expect_input_error "verify, case path beyond NAME_MAX" "File name too long" verify "$tmp/$long/$long"
+expect_input_error "plot, run directory beyond NAME_MAX" "File name too long" plot "$tmp/$long"
+deep=$(printf "$long/%.0s" $(seq 16)) # beyond PATH_MAX
+expect_input_error "output path beyond PATH_MAX" "File name too long" run $case --output "$tmp/$deep"
+expect_input_error "verify without an exact solution, before running" "no exact solution" \
+  verify kelvin_helmholtz_2d
 
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -23,10 +23,25 @@ struct RunStatus {
     Real time = 0;
 };
 
+/// An exclusive lock on a run directory (`flock` on its `.lock` file), held while the object
+/// lives and released by the system when the process ends, however it ends.
+class DirectoryLock {
+public:
+    /// InputError (exit 2) when another process holds the lock.
+    explicit DirectoryLock(const std::filesystem::path &dir);
+    DirectoryLock(const DirectoryLock &) = delete;
+    DirectoryLock &operator=(const DirectoryLock &) = delete;
+    ~DirectoryLock();
+
+private:
+    int m_fd = -1;
+};
+
 class RunDirectory {
 public:
-    /// Creates `dir` (removing a previous run's outputs there) and writes case.toml; `writers`
-    /// make the snapshot writers of the run.
+    /// Creates `dir`, locks it against a second run (InputError if another run holds it),
+    /// removes a previous run's outputs there and writes case.toml; `writers` make the snapshot
+    /// writers of the run.
     RunDirectory(std::filesystem::path dir, std::string case_name, std::string method,
                  std::string resolved_case, int threads,
                  const std::vector<io::WriterFactory> &writers);
@@ -44,6 +59,7 @@ public:
 
 private:
     std::filesystem::path m_dir;
+    DirectoryLock m_lock;
     io::SnapshotInfo m_info;
     int m_threads;
     std::vector<std::unique_ptr<io::SnapshotWriter>> m_writers;
