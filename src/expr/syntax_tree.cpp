@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "real_ops.hpp"
 
@@ -19,6 +20,18 @@ Real fold(const Node &n) {
 }
 
 } // namespace
+
+Node::~Node() {
+    std::vector<std::unique_ptr<Node>> pending;
+    for (auto &k : kid)
+        if (k) pending.push_back(std::move(k));
+    while (!pending.empty()) {
+        std::unique_ptr<Node> n = std::move(pending.back());
+        pending.pop_back();
+        for (auto &k : n->kid)
+            if (k) pending.push_back(std::move(k));
+    } // each node is freed with no children left
+}
 
 NodePtr make_const(Real v) {
     auto n = std::make_unique<Node>();

@@ -15,6 +15,12 @@ struct Node {
     std::int32_t arg = 0;
     std::array<std::unique_ptr<Node>, 3> kid;
 
+    Node() = default;
+    Node(const Node &) = delete;
+    Node &operator=(const Node &) = delete;
+    /// Frees the subtree without recursion (a chain of 100 000 terms is a tree that deep).
+    ~Node();
+
     bool is_const() const { return op == Op::Const; }
 };
 using NodePtr = std::unique_ptr<Node>;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include <toml.hpp>
 
 #include "particula/io/keys.hpp"
+#include "toml_limits.hpp"
 #include "toml_writer.hpp"
 
 namespace particula::io {
@@ -53,6 +55,12 @@ std::string type_name(const Value &v) {
 }
 
 std::string format_real(Real v) { return fmt::format("{}", v); }
+
+/// `text` for a one-line message: long --set values are cut, with their length given.
+std::string abbreviated(std::string_view text) {
+    if (text.size() <= 100) return std::string(text);
+    return fmt::format("{}... ({} bytes)", text.substr(0, 60), text.size());
+}
 
 /// Edit distance (insertions, deletions, substitutions) for close-match suggestions.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -159,6 +167,38 @@ struct Config::Impl {
         return best.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", best);
     }
 
+    /// Whether `key` is declared by a table, as a key or as a section holding keys.
+    bool declared(const std::string &key) const {
+        for (const KeyTable *t : tables)
+            for (const Key *k : t->keys())
+                if (k->name == key || k->name.rfind(key + ".", 0) == 0) return true;
+        return false;
+    }
+
+    /// A required key is missing: when a section on its way holds an undeclared entry close
+    /// to the missing component (a typo, "rigth" for "right"), name that entry instead.
+    [[noreturn]] void missing(std::string_view key, std::string_view what) const {
+        const auto parts = split_key(key);
+        const Value *v = &root;
+        std::string prefix;
+        for (const auto &part : parts) {
+            if (!v->is_table()) break;
+            const auto &t = v->as_table();
+            if (auto it = t.find(part); it != t.end()) {
+                prefix += part + ".";
+                v = &it->second;
+                continue;
+            }
+            const std::size_t limit = std::max<std::size_t>(2, part.size() / 5);
+            for (const auto &[given, child] : t)
+                if (edit_distance(given, part) <= limit && !declared(prefix + given))
+                    throw InputError(fmt::format("{}: unknown key '{}'; did you mean '{}'?",
+                                                 where(prefix + given), given, part));
+            break;
+        }
+        throw InputError(fmt::format("{}: missing required key '{}' ({})", source, key, what));
+    }
+
     const Value *find(std::string_view key) const {
         const Value *v = &root;
         for (const auto &part : split_key(key)) {
@@ -173,7 +213,7 @@ struct Config::Impl {
 
     std::string where(std::string_view key) const {
         auto ov = overrides.find(std::string(key));
-        if (ov != overrides.end()) return fmt::format("--set {}", ov->second);
+        if (ov != overrides.end()) return fmt::format("--set {}", abbreviated(ov->second));
         if (const Value *v = find(key)) {
             const auto loc = v->location();
             if (loc.line() > 0 && loc.file_name() != "unknown file")
@@ -224,6 +264,7 @@ struct Config::Impl {
         for (const auto &part : split_key(key))
             if (part.empty()) throw InputError(fmt::format("--set {}: empty key component", text));
         Value v;
+        check_toml_nesting(value, "--set " + abbreviated(text));
         try {
             std::istringstream in("v = " + value);
             auto parsed = toml::parse<toml::discard_comments, std::map, std::vector>(in, "--set");
@@ -267,6 +308,7 @@ Config Config::from_string(std::string_view toml_text, std::string source_name,
     Config c;
     c.m_impl->source = source_name;
     c.m_impl->name = std::filesystem::path(source_name).stem().string();
+    check_toml_nesting(toml_text, source_name);
     try {
         std::istringstream in{std::string(toml_text)};
         c.m_impl->root =
@@ -283,6 +325,9 @@ Config Config::from_string(std::string_view toml_text, std::string source_name,
         throw InputError(fmt::format("{}: not valid TOML: {}", source_name, e.what()));
     }
     for (const auto &o : overrides) c.m_impl->apply_override(o);
+    if (const std::string key = find_long_string(c.m_impl->root); !key.empty())
+        c.fail(key,
+               fmt::format("not accepted: strings may hold at most {} bytes", max_string_bytes));
     return c;
 }
 
@@ -315,9 +360,7 @@ Real to_real(const Config &cfg, std::string_view key, const Value &v) {
 Real Config::real(std::string_view key, std::optional<Real> def, Bounds bounds) {
     const Value *v = m_impl->find(key);
     if (!v) {
-        if (!def)
-            throw InputError(fmt::format("{}: missing required key '{}' (a number {})",
-                                         m_impl->source, key, bounds.describe()));
+        if (!def) m_impl->missing(key, fmt::format("a number {}", bounds.describe()));
         m_impl->record(key, Value(*def));
         return *def;
     }
@@ -331,17 +374,21 @@ Real Config::real(std::string_view key, std::optional<Real> def, Bounds bounds) 
 std::int64_t Config::integer(std::string_view key, std::optional<std::int64_t> def, Bounds bounds) {
     const Value *v = m_impl->find(key);
     if (!v) {
-        if (!def)
-            throw InputError(fmt::format("{}: missing required key '{}' (an integer {})",
-                                         m_impl->source, key, bounds.describe()));
+        if (!def) m_impl->missing(key, fmt::format("an integer {}", bounds.describe()));
         m_impl->record(key, Value(*def));
         return *def;
     }
     std::int64_t i = 0;
-    if (v->is_integer())
+    if (v->is_integer()) {
         i = v->as_integer();
-    else if (v->is_floating() && std::floor(v->as_floating()) == v->as_floating() &&
-             std::abs(v->as_floating()) < 9e15)
+        // The parser saturates integers beyond 64 bits to these two values: refuse both.
+        if (i == std::numeric_limits<std::int64_t>::max() ||
+            i == std::numeric_limits<std::int64_t>::min())
+            fail(key, fmt::format("{} is out of range: integers must lie strictly between -2^63 "
+                                  "and 2^63 - 1",
+                                  i));
+    } else if (v->is_floating() && std::floor(v->as_floating()) == v->as_floating() &&
+               std::abs(v->as_floating()) < 9e15)
         i = static_cast<std::int64_t>(v->as_floating());
     else
         fail(key, fmt::format("expected an integer, got {}", type_name(*v)));
@@ -354,9 +401,7 @@ std::int64_t Config::integer(std::string_view key, std::optional<std::int64_t> d
 bool Config::boolean(std::string_view key, std::optional<bool> def) {
     const Value *v = m_impl->find(key);
     if (!v) {
-        if (!def)
-            throw InputError(
-                fmt::format("{}: missing required key '{}' (true or false)", m_impl->source, key));
+        if (!def) m_impl->missing(key, "true or false");
         m_impl->record(key, Value(*def));
         return *def;
     }
@@ -368,9 +413,7 @@ bool Config::boolean(std::string_view key, std::optional<bool> def) {
 std::string Config::string(std::string_view key, std::optional<std::string> def) {
     const Value *v = m_impl->find(key);
     if (!v) {
-        if (!def)
-            throw InputError(
-                fmt::format("{}: missing required key '{}' (a string)", m_impl->source, key));
+        if (!def) m_impl->missing(key, "a string");
         m_impl->record(key, Value(*def));
         return *def;
     }
@@ -384,9 +427,7 @@ std::string Config::choice(std::string_view key, const std::vector<std::string> 
     std::string list;
     for (const auto &a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
     const Value *v = m_impl->find(key);
-    if (!v && !def)
-        throw InputError(
-            fmt::format("{}: missing required key '{}' (one of {})", m_impl->source, key, list));
+    if (!v && !def) m_impl->missing(key, "one of " + list);
     const std::string s = string(key, def);
     for (const auto &a : allowed)
         if (a == s) return s;
@@ -397,9 +438,7 @@ std::vector<Real> Config::reals(std::string_view key, std::optional<std::vector<
                                 Bounds bounds) {
     const Value *v = m_impl->find(key);
     if (!v) {
-        if (!def)
-            throw InputError(fmt::format("{}: missing required key '{}' (a list of numbers)",
-                                         m_impl->source, key));
+        if (!def) m_impl->missing(key, "a list of numbers");
         toml::array arr;
         for (Real r : *def) arr.push_back(r);
         m_impl->record(key, Value(arr));
@@ -425,8 +464,7 @@ expr::Expression Config::expression(std::string_view key, const std::vector<std:
     std::string text;
     if (!v) {
         if (!def)
-            throw InputError(fmt::format("{}: missing required key '{}' (an expression in {})",
-                                         m_impl->source, key, fmt::join(variables, ", ")));
+            m_impl->missing(key, fmt::format("an expression in {}", fmt::join(variables, ", ")));
         text = *def;
         m_impl->record(key, Value(text));
     } else {

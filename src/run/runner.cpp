@@ -37,7 +37,16 @@ PreparedRun prepare(io::Config config) {
         cfg.fail("output.every", "give either output.times or output.every, not both");
     if (keys.has("output.every")) {
         const Real every = keys.real("output.every");
-        const auto n = static_cast<std::size_t>(std::floor(run.t_end / every * (1 + 1e-12)));
+        // Bound the count before converting it: a tiny interval asks for more files than any
+        // run directory should hold (and more than a size_t counts).
+        constexpr Real max_outputs = 100000;
+        const Real count = std::floor(run.t_end / every * (1 + 1e-12));
+        if (!(count <= max_outputs))
+            cfg.fail("output.every",
+                     fmt::format("{:g} asks for {:.3g} outputs up to time.end = {:g}; at most {:g} "
+                                 "are allowed (output.every >= {:g})",
+                                 every, count, run.t_end, max_outputs, run.t_end / max_outputs));
+        const auto n = static_cast<std::size_t>(count);
         for (std::size_t k = 1; k <= n; ++k) times.push_back(Real(k) * every);
     } else {
         times = keys.reals("output.times");

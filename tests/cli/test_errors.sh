@@ -59,5 +59,23 @@ expect_input_error "output path beyond PATH_MAX" "File name too long" run $case 
 expect_input_error "verify without an exact solution, before running" "no exact solution" \
   verify kelvin_helmholtz_2d
 
+# Sizes and limits refused before anything runs.
+expect_input_error "integer beyond int64" "out of range" run $case "${o[@]}" \
+  --set particles.count=9223372036854775808
+python3 -c "print('method = ' + '[' * 5000 + ']' * 5000)" >"$tmp/deep.toml"
+expect_input_error "arrays nested 5000 deep" "nested deeper than 64 levels" run "$tmp/deep.toml" "${o[@]}"
+expect_input_error "inline tables nested 3000 deep in --set" "nested deeper than 64 levels" \
+  run $case "${o[@]}" --set "velocity.v=$(python3 -c "print('{a=' * 3000 + '1' + '}' * 3000)")"
+expect_input_error "a string over 64 KB" "strings may hold at most" run $case "${o[@]}" \
+  --set "description=\"$(head -c 70000 /dev/zero | tr '\0' a)\""
+sed 's/^right = /rigth = /' "$(dirname "$0")/../../cases/sod.toml" >"$tmp/typo.toml"
+expect_input_error "a misspelled key in a table" "unknown key 'rigth'; did you mean 'right'?" \
+  run "$tmp/typo.toml" "${o[@]}"
+sed '/^times = /d' "$(dirname "$0")/../../cases/$case.toml" >"$tmp/every.toml"
+for every in 1e-14 1e-20 1e-7; do
+  expect_input_error "output.every = $every" "at most 100000 are allowed" \
+    run "$tmp/every.toml" "${o[@]}" --set output.every=$every
+done
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -478,3 +478,16 @@ TEST(ExpressionUse, AMillionEvaluations) {
 }
 
 } // namespace
+
+TEST(Expression, AFlatChainOfAHundredThousandTermsCompiles) {
+    // A flat chain is a tree as deep as it is long: compiling and freeing it must not recurse.
+    constexpr int terms = 100000;
+    std::string sum = "x", mixed = "x";
+    for (int i = 1; i < terms; ++i) {
+        sum += "+x";
+        mixed += i % 2 ? "*1+x" : "-2+x"; // immediates and plain operands alternate
+    }
+    EXPECT_EQ(eval(sum, 0.5), 0.5 * terms);
+    EXPECT_EQ(eval(mixed, 1.0), Real(terms) - 2.0 * ((terms - 1) / 2));
+    EXPECT_EQ(eval("(x > 0 ? " + sum + " : -x)", 0.25), 0.25 * terms);
+}

@@ -10,6 +10,8 @@
 #include "particula/io/csv.hpp"
 #include "particula/io/hdf5_snapshot.hpp"
 #include "particula/run/convergence.hpp"
+#include "particula/run/progress.hpp"
+#include "particula/run/run_directory.hpp"
 
 using namespace particula;
 namespace fs = std::filesystem;
@@ -101,8 +103,10 @@ TEST(Runner, HitsEveryOutputTimeExactlyAndWritesTheRunDirectory) {
     for (const char *f : {"case.toml", "run.json", "diagnostics.csv", "snapshot_0000.h5",
                           "snapshot_0003.h5", "snapshot_0003.csv", "exact_0003.csv"})
         EXPECT_TRUE(fs::exists(dir / f)) << f;
-    for (const auto &e : fs::directory_iterator(dir))
-        EXPECT_NE(e.path().filename().string().front(), '.') << "temporary file left: " << e.path();
+    for (const auto &e : fs::directory_iterator(dir)) // .lock stays: the lock of the directory
+        if (e.path().filename() != ".lock")
+            EXPECT_NE(e.path().filename().string().front(), '.')
+                << "temporary file left: " << e.path();
     EXPECT_NE(read(dir / "run.json").find("\"status\": \"completed\""), std::string::npos);
     EXPECT_EQ(io::read_snapshot_hdf5(dir / "snapshot_0002.h5").time, 0.5);
     const Table diag = io::read_table_csv(dir / "diagnostics.csv");
@@ -200,4 +204,26 @@ TEST(Runner, AWriterAddedToTheRunGetsEverySnapshot) {
     EXPECT_EQ(read(dir / "count_finished"), "4\n");
     EXPECT_TRUE(fs::exists(dir / "snapshot_0003.h5")); // the other writers still run
     fs::remove_all(dir);
+}
+
+TEST(RunDirectoryLock, ASecondLockOnTheSameDirectoryIsRefusedUntilTheFirstIsReleased) {
+    const fs::path dir = fs::temp_directory_path() / "particula_runner_lock";
+    fs::remove_all(dir);
+    {
+        const run::DirectoryLock first(dir);
+        // flock locks belong to the open file description: a second open in this process
+        // conflicts just as another process's would.
+        EXPECT_THROW(run::DirectoryLock second(dir), InputError);
+    }
+    EXPECT_NO_THROW(run::DirectoryLock again(dir));
+    fs::remove_all(dir);
+}
+
+TEST(Progress, DurationsBeyondIntDoNotOverflow) {
+    EXPECT_EQ(run::format_duration(59.94), "59.9 s");
+    EXPECT_EQ(run::format_duration(3 * 3600.0 + 120), "3 h 02 min");
+    // 2^31 s and more: the hours still count up, never negative.
+    EXPECT_EQ(run::format_duration(3e9), "833333 h 20 min");
+    EXPECT_EQ(run::format_duration(1e300), "more than 30000 years");
+    EXPECT_EQ(run::format_duration(std::nan("")), "more than 30000 years");
 }
