@@ -30,7 +30,13 @@ PreparedRun prepare(io::Config config) {
     run.method = keys.choice("method", names);
     run.description = keys.string("description");
     run.t_end = keys.real("time.end");
-    run.sim = find_method(run.method).make(cfg);
+    try {
+        run.sim = find_method(run.method).make(cfg);
+    } catch (const RunError &e) {
+        // A state that cannot even start (no finite time step, a non-finite value at t = 0)
+        // comes from the input: refuse it as such, before anything is written.
+        throw InputError(fmt::format("{}: the case cannot start: {}", cfg.source(), e.what()));
+    }
 
     std::vector<Real> times;
     if (keys.has("output.times") && keys.has("output.every"))

@@ -77,5 +77,16 @@ for every in 1e-14 1e-20 1e-7; do
     run "$tmp/every.toml" "${o[@]}" --set output.every=$every
 done
 
+# Sizes derived from other keys, checked against the memory available before allocating.
+expect_input_error "sedov_3d lattice of 4194304^3 points" "more than the" \
+  run sedov_3d "${o[@]}" --set particles.count=4194304
+expect_input_error "sod_3d right density 1e300" "sph: the initial lattice would hold" \
+  run sod_3d "${o[@]}" --set initial.right.rho=1e300
+expect_input_error "sod_3d left density 1e-300" "particles.count smaller" \
+  run sod_3d "${o[@]}" --set initial.left.rho=1e-300
+expect_input_error "a case that cannot start (both pressures 0)" "the case cannot start" \
+  run sod "${o[@]}" --set initial.left.p=0 --set initial.right.p=0
+expect_input_error "a negative density" "initial.rho" run $case "${o[@]}" --set 'initial.rho="-1"'
+
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -87,8 +87,11 @@ std::unique_ptr<Simulation> make_characteristics(io::Config &cfg) {
                                      "{} but d/dx of velocity.v is {}",
                                      x, user, j[1]));
         }
-        if (!std::isfinite(rho0(x)))
-            cfg.fail("initial.rho", fmt::format("is not finite at x = {}", x));
+        const Real r0 = rho0(x);
+        if (!std::isfinite(r0)) cfg.fail("initial.rho", fmt::format("is not finite at x = {}", x));
+        if (r0 < 0)
+            cfg.fail("initial.rho",
+                     fmt::format("is negative at x = {} ({}): a density is >= 0", x, r0));
     }
     if (d.periodic) {
         const Real a = v(d.xmin), b = v(d.xmax);

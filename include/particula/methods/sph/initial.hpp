@@ -9,6 +9,7 @@
 #include "particula/core/box.hpp"
 #include "particula/core/error.hpp"
 #include "particula/core/vec.hpp"
+#include "particula/io/memory.hpp"
 #include "particula/methods/sph/settings.hpp"
 
 namespace particula::sph {
@@ -24,6 +25,17 @@ std::vector<Vec<D>> lattice(const Vec<D> &lo, const Vec<D> &hi, Real spacing, La
     if (!(spacing > 0)) throw InputError("sph: lattice spacing must be positive");
     std::array<std::size_t, 3> n{1, 1, 1};
     Vec<D> d{};
+    double points = kind == Lattice::bcc ? 2 : 1; // counted in floating point: never wraps
+    for (int a = 0; a < D; ++a) {
+        const Real L = hi[a] - lo[a];
+        points *= std::max(Real(1), std::round(L / spacing));
+    }
+    // About 2 KB a particle (the engine's columns, neighbour lists and output buffers; measured
+    // as the growth of the peak resident size from sedov_3d at 32^3 to 64^3 particles).
+    io::check_memory("sph: the initial lattice", points, 2048,
+                     "make particles.count smaller (or the density contrast milder)");
+    if (points > double(std::size_t(1) << 31))
+        throw InputError("sph: lattice too large (over 2^31 points)");
     std::size_t total = 1;
     for (int a = 0; a < D; ++a) {
         const Real L = hi[a] - lo[a];
@@ -32,7 +44,6 @@ std::vector<Vec<D>> lattice(const Vec<D> &lo, const Vec<D> &hi, Real spacing, La
         d[a] = L / Real(na);
         total *= na;
     }
-    if (total > std::size_t(1) << 31) throw InputError("sph: lattice too large (over 2^31 points)");
     std::vector<Vec<D>> x;
     x.reserve(kind == Lattice::bcc ? 2 * total : total);
     const int copies = kind == Lattice::bcc ? 2 : 1;
