@@ -96,6 +96,7 @@ int main(int argc, char **argv) {
 
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
+    std::signal(SIGHUP, on_signal); // a closed terminal: stop as for SIGTERM (exit 129)
     if (opt.threads > 0) omp_set_num_threads(opt.threads);
     try {
         if (app.got_subcommand("list")) return cli::cmd_list();

@@ -13,7 +13,7 @@ check "run with plot" "$particula" run $case --output "$tmp/run" --plot
 for f in case.toml run.json diagnostics.csv snapshot_0000.h5 snapshot_0000.csv exact_0000.csv plot_0000.png; do
   check "run wrote $f" test -s "$tmp/run/$f"
 done
-check "no temporary files" bash -c "! ls -A '$tmp/run' | grep -q '^\\.'"
+check "no temporary files (.lock is the directory's lock)" bash -c "! ls -A '$tmp/run' | grep -v '^\\.lock$' | grep -q '^\\.'"
 check "run.json says completed" grep -q '"status": "completed"' "$tmp/run/run.json"
 check "the resolved case.toml runs again" "$particula" run "$tmp/run/case.toml" --output "$tmp/rerun"
 check "h5py reads the SWIFT layout" "$python" -c "

@@ -18,15 +18,29 @@ expect_status() {
   [[ $rc -eq $want ]] || { echo "exit status $rc, expected $want"; cat "$tmp/err"; return 1; }
   [[ $((SECONDS - start)) -lt 15 ]] || { echo "took $((SECONDS - start)) s"; return 1; }
 }
+# signal_stepping STATUS SIGNAL DIR: a run into DIR, sent SIGNAL once its loop has started
+# (run.json written), exits STATUS.
+signal_stepping() {
+  local want=$1 sig=$2 dir=$3
+  "$particula" run "${slow[@]}" -o "$dir" >/dev/null 2>"$tmp/err" &
+  local pid=$!
+  for _ in $(seq 600); do [[ -e "$dir/run.json" ]] && break; sleep 0.1; done
+  kill -s "$sig" "$pid"
+  wait "$pid"
+  local rc=$?
+  [[ $rc -eq $want ]] || { echo "exit status $rc, expected $want"; cat "$tmp/err"; return 1; }
+}
 interrupted_state() { # dir: run.json says interrupted and the state reached was written
   grep -q '"status": "interrupted"' "$1/run.json" && ls "$1"/snapshot_0001.h5 >/dev/null
 }
 
 slow=(sedov_3d --set particles.count=48) # several seconds a step at the start
-check "run, SIGTERM while stepping: 143" expect_status 143 TERM 2 run "${slow[@]}" -o "$tmp/term"
+check "run, SIGTERM while stepping: 143" signal_stepping 143 TERM "$tmp/term"
 check "run, SIGTERM: the state reached is written" interrupted_state "$tmp/term"
-check "run, SIGINT while stepping: 130" expect_status 130 INT 2 run "${slow[@]}" -o "$tmp/int"
+check "run, SIGINT while stepping: 130" signal_stepping 130 INT "$tmp/int"
 check "run, SIGINT: the state reached is written" interrupted_state "$tmp/int"
+check "run, SIGHUP while stepping: 129" signal_stepping 129 HUP "$tmp/hup"
+check "run, SIGHUP: the state reached is written" interrupted_state "$tmp/hup"
 check "run, SIGTERM while setting up: 143" expect_status 143 TERM 0.2 run "${slow[@]}" -o "$tmp/init"
 check "verify, SIGTERM: 143" expect_status 143 TERM 2 verify "${slow[@]}"
 check "verify, SIGINT: 130" expect_status 130 INT 2 verify "${slow[@]}"

@@ -142,6 +142,9 @@ std::unique_ptr<Simulation> make_shallow_water(io::Config &cfg) {
     if (drop_dry) {
         InitialParticles q;
         for (std::size_t i = 0; i < p.x.size(); ++i) {
+            if (has_bed && !std::isfinite(bed(p.x[i])))
+                cfg.fail("bathymetry",
+                         fmt::format("{} at x = {}: must be finite", bed(p.x[i]), p.x[i]));
             if (!std::isfinite(p.h[i]) || p.h[i] < 0)
                 cfg.fail(
                     kind == "expression" ? "initial.depth" : "initial.surface",
@@ -153,8 +156,12 @@ std::unique_ptr<Simulation> make_shallow_water(io::Config &cfg) {
         p = std::move(q);
     }
     if (p.x.size() < o.stencil_count)
-        cfg.fail("particles.count", fmt::format("only {} wet particles; need at least {}",
-                                                p.x.size(), o.stencil_count));
+        // Where dry particles were dropped, the depth decides how many stay wet.
+        cfg.fail(
+            !drop_dry              ? "particles.count"
+            : kind == "expression" ? "initial.depth"
+                                   : "initial.surface",
+            fmt::format("only {} wet particles; need at least {}", p.x.size(), o.stencil_count));
     std::vector<std::pair<std::string, std::string>> info{
         {"Description", "Lagrangian shallow-water particles with MLS derivatives"},
         {"MLS order", std::to_string(o.fit.order)},
