@@ -49,6 +49,47 @@ expect_input_error "TOML syntax" "bad.toml" run "$tmp/bad.toml" "${o[@]}"
 expect_input_error "unwritable output" "/proc/particula" run $case --output /proc/particula/out
 expect_input_error "missing argument" "case" run
 expect_input_error "bad option value" "threads" run $case "${o[@]}" --threads -3
+long=$(printf 'n%.0s' $(seq 300)) # longer than NAME_MAX
+expect_input_error "output name beyond NAME_MAX" "File name too long" run $case --output "$tmp/$long"
+expect_input_error "case name beyond NAME_MAX" "File name too long" run "$tmp/$long.toml" "${o[@]}"
+expect_input_error "verify, case path beyond NAME_MAX" "File name too long" verify "$tmp/$long/$long"
+expect_input_error "plot, run directory beyond NAME_MAX" "File name too long" plot "$tmp/$long"
+deep=$(printf "$long/%.0s" $(seq 16)) # beyond PATH_MAX
+expect_input_error "output path beyond PATH_MAX" "File name too long" run $case --output "$tmp/$deep"
+expect_input_error "verify without an exact solution, before running" "no exact solution" \
+  verify kelvin_helmholtz_2d
+
+# Sizes and limits refused before anything runs.
+expect_input_error "integer beyond int64" "out of range" run $case "${o[@]}" \
+  --set particles.count=9223372036854775808
+python3 -c "print('method = ' + '[' * 5000 + ']' * 5000)" >"$tmp/deep.toml"
+expect_input_error "arrays nested 5000 deep" "nested deeper than 64 levels" run "$tmp/deep.toml" "${o[@]}"
+expect_input_error "inline tables nested 3000 deep in --set" "nested deeper than 64 levels" \
+  run $case "${o[@]}" --set "velocity.v=$(python3 -c "print('{a=' * 3000 + '1' + '}' * 3000)")"
+expect_input_error "a string over 64 KB" "strings may hold at most" run $case "${o[@]}" \
+  --set "description=\"$(head -c 70000 /dev/zero | tr '\0' a)\""
+sed 's/^right = /rigth = /' "$(dirname "$0")/../../cases/sod.toml" >"$tmp/typo.toml"
+expect_input_error "a misspelled key in a table" "unknown key 'rigth'; did you mean 'right'?" \
+  run "$tmp/typo.toml" "${o[@]}"
+sed '/^times = /d' "$(dirname "$0")/../../cases/$case.toml" >"$tmp/every.toml"
+for every in 1e-14 1e-20 1e-7; do
+  expect_input_error "output.every = $every" "at most 100000 are allowed" \
+    run "$tmp/every.toml" "${o[@]}" --set output.every=$every
+done
+
+# Sizes derived from other keys, checked against the memory available before allocating.
+expect_input_error "sedov_3d lattice of 4194304^3 points" "more than the" \
+  run sedov_3d "${o[@]}" --set particles.count=4194304
+expect_input_error "sod_3d right density 1e300" "sph: the initial lattice would hold" \
+  run sod_3d "${o[@]}" --set initial.right.rho=1e300
+expect_input_error "sod_3d left density 1e-300" "particles.count smaller" \
+  run sod_3d "${o[@]}" --set initial.left.rho=1e-300
+expect_input_error "a case that cannot start (both pressures 0)" "the case cannot start" \
+  run sod "${o[@]}" --set initial.left.p=0 --set initial.right.p=0
+expect_input_error "a negative density" "initial.rho" run $case "${o[@]}" --set 'initial.rho="-1"'
+expect_input_error "bathymetry 1/0" "key 'bathymetry'" run lake_at_rest "${o[@]}" --set 'bathymetry="1/0"'
+expect_input_error "a dry initial.depth is named as such" "key 'initial.depth'" run lake_at_rest \
+  "${o[@]}" --set initial.kind=expression --set 'initial.depth="0"' --set 'initial.velocity="0"'
 
 echo "$passed passed, $failures failed"
 [[ $failures -eq 0 ]]

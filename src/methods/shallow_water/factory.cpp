@@ -152,6 +152,9 @@ std::unique_ptr<Simulation> make_mls(io::Config &cfg, io::KeyReader &r, Options 
     if (d.drop_dry) {
         InitialParticles q;
         for (std::size_t i = 0; i < p.x.size(); ++i) {
+            if (has_bed && !std::isfinite(bed(p.x[i])))
+                cfg.fail("bathymetry",
+                         fmt::format("{} at x = {}: must be finite", bed(p.x[i]), p.x[i]));
             if (!std::isfinite(p.h[i]) || p.h[i] < 0)
                 cfg.fail(
                     d.kind == "expression" ? "initial.depth" : "initial.surface",
@@ -163,8 +166,12 @@ std::unique_ptr<Simulation> make_mls(io::Config &cfg, io::KeyReader &r, Options 
         p = std::move(q);
     }
     if (p.x.size() < o.stencil_count)
-        cfg.fail("particles.count", fmt::format("only {} wet particles; need at least {}",
-                                                p.x.size(), o.stencil_count));
+        // Where dry particles were dropped, the depth decides how many stay wet.
+        cfg.fail(
+            !drop_dry              ? "particles.count"
+            : kind == "expression" ? "initial.depth"
+                                   : "initial.surface",
+            fmt::format("only {} wet particles; need at least {}", p.x.size(), o.stencil_count));
     std::vector<std::pair<std::string, std::string>> info{
         {"Description", "Lagrangian shallow-water particles with MLS derivatives"},
         {"MLS order", std::to_string(o.fit.order)},
