@@ -152,9 +152,9 @@ std::unique_ptr<Simulation> make_mls(io::Config &cfg, io::KeyReader &r, Options 
     if (d.drop_dry) {
         InitialParticles q;
         for (std::size_t i = 0; i < p.x.size(); ++i) {
-            if (has_bed && !std::isfinite(bed(p.x[i])))
+            if (d.bed && !std::isfinite(d.bed(p.x[i])))
                 cfg.fail("bathymetry",
-                         fmt::format("{} at x = {}: must be finite", bed(p.x[i]), p.x[i]));
+                         fmt::format("{} at x = {}: must be finite", d.bed(p.x[i]), p.x[i]));
             if (!std::isfinite(p.h[i]) || p.h[i] < 0)
                 cfg.fail(
                     d.kind == "expression" ? "initial.depth" : "initial.surface",
@@ -168,9 +168,9 @@ std::unique_ptr<Simulation> make_mls(io::Config &cfg, io::KeyReader &r, Options 
     if (p.x.size() < o.stencil_count)
         // Where dry particles were dropped, the depth decides how many stay wet.
         cfg.fail(
-            !drop_dry              ? "particles.count"
-            : kind == "expression" ? "initial.depth"
-                                   : "initial.surface",
+            !d.drop_dry              ? "particles.count"
+            : d.kind == "expression" ? "initial.depth"
+                                     : "initial.surface",
             fmt::format("only {} wet particles; need at least {}", p.x.size(), o.stencil_count));
     std::vector<std::pair<std::string, std::string>> info{
         {"Description", "Lagrangian shallow-water particles with MLS derivatives"},
@@ -189,6 +189,10 @@ std::unique_ptr<Simulation> make_mls(io::Config &cfg, io::KeyReader &r, Options 
 /// The particles of expression data: the one interval where the volumes are positive.
 ConservativeParticles wet_interval(io::Config &cfg, const InitialData &d, ConservativeParticles p) {
     const char *key = d.kind == "lake_at_rest" ? "initial.surface" : "initial.depth";
+    if (d.bed)
+        for (const Real x : p.X)
+            if (!std::isfinite(d.bed(x)))
+                cfg.fail("bathymetry", fmt::format("{} at x = {}: must be finite", d.bed(x), x));
     for (std::size_t j = 0; j < p.V.size(); ++j)
         if (!std::isfinite(p.V[j]) || !std::isfinite(p.u[j]) || p.V[j] < 0)
             cfg.fail(key, fmt::format("depth {} at x = {}: must be finite and >= 0",
@@ -201,7 +205,7 @@ ConservativeParticles wet_interval(io::Config &cfg, const InitialData &d, Conser
             cfg.fail(key, fmt::format("the conservative scheme needs one wet interval; dry at "
                                       "x = {}",
                                       p.X[j]));
-    if (last - first < 2) cfg.fail("particles.count", "fewer than 2 wet particles");
+    if (last - first < 2) cfg.fail(key, "fewer than 2 wet particles");
     ConservativeParticles q;
     const auto f = std::ptrdiff_t(first), l = std::ptrdiff_t(last);
     q.X.assign(p.X.begin() + f, p.X.begin() + l + 1);

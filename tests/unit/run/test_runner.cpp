@@ -103,10 +103,12 @@ TEST(Runner, HitsEveryOutputTimeExactlyAndWritesTheRunDirectory) {
     for (const char *f : {"case.toml", "run.json", "diagnostics.csv", "snapshot_0000.h5",
                           "snapshot_0003.h5", "snapshot_0003.csv", "exact_0003.csv"})
         EXPECT_TRUE(fs::exists(dir / f)) << f;
-    for (const auto &e : fs::directory_iterator(dir)) // .lock stays: the lock of the directory
-        if (e.path().filename() != ".lock")
+    for (const auto &e : fs::directory_iterator(dir)) { // .lock stays: the directory's lock
+        if (e.path().filename() != ".lock") {
             EXPECT_NE(e.path().filename().string().front(), '.')
                 << "temporary file left: " << e.path();
+        }
+    }
     EXPECT_NE(read(dir / "run.json").find("\"status\": \"completed\""), std::string::npos);
     EXPECT_EQ(io::read_snapshot_hdf5(dir / "snapshot_0002.h5").time, 0.5);
     const Table diag = io::read_table_csv(dir / "diagnostics.csv");
