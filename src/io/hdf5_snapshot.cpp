@@ -200,7 +200,8 @@ void write_metadata(hid_t h5, const Snapshot &s, const SnapshotInfo &info,
         Handle rp = group(h5, "RuntimePars", file);
         const int periodic = s.periodic[0] || s.periodic[1] || s.periodic[2];
         attr1(rp, "PeriodicBoundariesOn", periodic, file);
-        std::array<int, 3> periodic_axes{int(s.periodic[0]), int(s.periodic[1]), int(s.periodic[2])};
+        std::array<int, 3> periodic_axes{int(s.periodic[0]), int(s.periodic[1]),
+                                         int(s.periodic[2])};
         attr_array(rp, "PeriodicAxes", periodic_axes.data(), 3, file);
     }
     {
