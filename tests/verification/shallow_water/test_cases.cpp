@@ -25,7 +25,8 @@ CaseRun make(const std::string &name, std::vector<std::string> overrides) {
     return checks::make_case<ShallowWaterSimulation>(name, std::move(overrides), "mls");
 }
 
-const FieldError &field(const std::vector<FieldError> &e, const std::string &name) {
+/// A copy, not a reference: the callers pass the temporary that errors() returns.
+FieldError field(const std::vector<FieldError> &e, const std::string &name) {
     for (const auto &f : e)
         if (f.field == name) return f;
     throw Error("no error for " + name);
@@ -61,7 +62,7 @@ TEST(ShallowWaterCases, SimpleWaveSecondOrder) {
         advance(r, r.t_end);
         // Smooth flow: the energy changes only by the discretisation error, O(h^2).
         drift.push_back(std::abs(r.typed().solver().totals().energy / e0 - 1));
-        const auto &e = field(r.sim->errors(), "depth");
+        const auto e = field(r.sim->errors(), "depth");
         ASSERT_TRUE(std::isfinite(e.l1));
         EXPECT_NEAR(r.typed().solver().totals().mass, m0, 1e-14 * m0);
         l1.push_back(e.l1);
@@ -82,7 +83,7 @@ TEST(ShallowWaterCases, ThackerExactUpToTimeIntegration) {
     CaseRun r = make("thacker_bowl", {"time.cfl=0.05"});
     const Real m0 = r.typed().solver().totals().mass;
     advance(r, r.t_end);
-    const auto &e = field(r.sim->errors(), "depth");
+    const auto e = field(r.sim->errors(), "depth");
     ASSERT_TRUE(std::isfinite(e.linf));
     EXPECT_LT(e.linf, 1e-6);
     EXPECT_EQ(r.typed().solver().totals().mass, m0);
@@ -99,7 +100,7 @@ TEST(ShallowWaterCases, StokerConvergesAndPlacesTheBore) {
         const Real m0 = r.typed().solver().totals().mass, e0 = r.typed().solver().totals().energy;
         advance(r, r.t_end);
         const Solver &s = r.typed().solver();
-        const auto &e = field(r.sim->errors(), "depth");
+        const auto e = field(r.sim->errors(), "depth");
         ASSERT_TRUE(std::isfinite(e.l1));
         EXPECT_NEAR(s.totals().mass, m0, 1e-14 * m0);
         EXPECT_LT(s.totals().energy, e0);
