@@ -187,10 +187,7 @@ void ParticleSolver::create_shock(std::size_t i) {
     ShockParticle s;
     s.left = characteristic(i);
     s.right = right_end(i);
-    s.t0 = m_t;
-    const flux::Flux &f = m_settings.flux;
-    auto big_f = [&](const Characteristic &c) { return c.u * c.c - f.f(c.u); };
-    s.rate = big_f(s.left) - big_f(s.right);
+    restart_shock(s, 0);
     m_sp[i] = s;
     m_kind[i] = 1;
     m_shock[i] = 1;
@@ -200,9 +197,16 @@ void ParticleSolver::create_shock(std::size_t i) {
     settle_shock(i);
 }
 
+void ParticleSolver::restart_shock(ShockParticle &s, Real w) const {
+    // W's rate is F(left) - F(right), F(c) = u c - f(u) of each ghost (constant between events).
+    auto big_f = [&](const Characteristic &c) { return c.u * c.c - m_settings.flux.f(c.u); };
+    s.w0 = w;
+    s.t0 = m_t;
+    s.rate = big_f(s.left) - big_f(s.right);
+}
+
 void ParticleSolver::absorb(std::size_t i) {
     const flux::Flux &f = m_settings.flux;
-    auto big_f = [&](const Characteristic &c) { return c.u * c.c - f.f(c.u); };
     const std::size_t j = m_next[i];
     const bool from_left = is_shock(j);
     const std::size_t s = from_left ? j : i, p = from_left ? i : j;
@@ -218,9 +222,7 @@ void ParticleSolver::absorb(std::size_t i) {
         w -= (b.at(m_t) - sp.right.at(m_t)) * f.average(sp.right.u, b.u);
         sp.right = b;
     }
-    sp.w0 = w;
-    sp.t0 = m_t;
-    sp.rate = big_f(sp.left) - big_f(sp.right);
+    restart_shock(sp, w);
     touch(s);
     erase(p);
     ++m_counters.removals;
@@ -231,7 +233,6 @@ void ParticleSolver::merge_shocks(std::size_t i) {
     // Two shock particles meet: one with the outer ghosts; W adds up, less the area of the
     // interpolant between them (the right ghost of i to the left ghost of j).
     const flux::Flux &f = m_settings.flux;
-    auto big_f = [&](const Characteristic &c) { return c.u * c.c - f.f(c.u); };
     const std::size_t j = m_next[i];
     ShockParticle &a = m_sp[i];
     const Characteristic gl = right_end(i); // j's left ghost in i's frame
@@ -240,9 +241,7 @@ void ParticleSolver::merge_shocks(std::size_t i) {
     const Real w = a.target(m_t) + m_sp[j].target(m_t) -
                    (gl.at(m_t) - a.right.at(m_t)) * f.average(a.right.u, gl.u);
     a.right = gr;
-    a.w0 = w;
-    a.t0 = m_t;
-    a.rate = big_f(a.left) - big_f(a.right);
+    restart_shock(a, w);
     touch(i);
     erase(j);
     ++m_counters.merges;

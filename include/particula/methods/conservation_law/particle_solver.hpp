@@ -174,6 +174,8 @@ private:
     /// The ends of S's interpolants, in S's frame (a shock neighbour lends its ghost).
     Characteristic left_end(std::size_t i) const;
     Characteristic right_end(std::size_t i) const;
+    /// W(now) = w and W's rate from the ghosts s.left, s.right (after a change of ghosts).
+    void restart_shock(ShockParticle &s, Real w) const;
     Real shock_area(std::size_t i, Real x, Real t) const; ///< W(x) at time t
     Real shock_position(std::size_t i, Real t) const;
     /// +1 where the state left of S at x exceeds the right one (W decreases), else -1.
