@@ -1,4 +1,5 @@
-particula_add_module(NAME sph DIR methods/sph DEPENDS particula::core particula::kernels particula::neighbours particula::exact particula::io OpenMP::OpenMP_CXX)
+particula_add_module(NAME sph DIR methods/sph DEPENDS particula::core particula::kernels particula::neighbours particula::exact particula::io hdf5::hdf5
+                     OpenMP::OpenMP_CXX)
 # The engine (engine/*.hpp) is private to the method: the library's sources include it, and the
 # tests and benchmarks that drive it directly link particula::sph_engine.
 target_include_directories(particula_sph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 // Reads an SPH case: every key through the key table of keys.cpp, validated here, then the
-// initial data from the generators of initial.hpp.
+// initial data from the generators of initial.hpp, from expressions or from a file
+// (initial_sources.hpp).
 #include "particula/methods/sph/factory.hpp"
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "exact_solutions.hpp"
+#include "initial_sources.hpp"
 #include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/initial.hpp"
 #include "particula/methods/sph/keys.hpp"
@@ -279,10 +281,16 @@ std::unique_ptr<Simulation> build(io::KeyReader &in) {
     kernels::KernelKind kernel = kernels::kernel_kind<kernels::CubicSpline>;
     Settings s = read_settings(in, kernel);
     const std::string kind = in.choice("initial.kind");
+    if (kind == "file") {
+        const Boundary boundary = in.choice("domain.boundary", boundary_names());
+        return make_simulation<D>(file_initial<D>(in, boundary, s), s, kernel);
+    }
     const Geometry<D> g = read_geometry<D>(in, kind);
     ExactSolution exact;
     InitialData<D> ic;
-    if (kind == "riemann") {
+    if (kind == "expression") {
+        ic = expression_initial<D>(in, g.box, g.boundary, g.count, g.lattice, s);
+    } else if (kind == "riemann") {
         ic = set_up_riemann<D>(in, g, s, exact);
     } else if (kind == "sedov") {
         ic = set_up_sedov<D>(in, g, s, kernel, exact);

@@ -209,24 +209,31 @@ std::vector<Key> state_keys(const std::string &side, Real rho, Real p) {
 }
 
 std::vector<Key> case_keys() {
+    const std::vector<std::string> from_file{"file"};
     std::vector<Key> out{
-        Key::choice("initial.kind", {"riemann", "sedov", "noh", "gresho", "kelvin_helmholtz"},
+        Key::choice("initial.kind",
+                    {"riemann", "sedov", "noh", "gresho", "kelvin_helmholtz", "expression", "file"},
                     std::nullopt)
-            .doc("initial data (gresho and kelvin_helmholtz: 2D)")
+            .doc("initial data (gresho and kelvin_helmholtz: 2D; expression: fields of x, y, z "
+                 "on the lattice; file: a snapshot in the SWIFT layout)")
             .example_value(std::string("riemann")),
         Key::integer("particles.count", std::nullopt, Bounds::between(2, 1 << 24))
             .doc("resolution: particles along x in the left state of a tube, per unit length "
                  "for boxes, per side of the low-density region for kelvin_helmholtz")
+            .used_unless("initial.kind", from_file)
             .example_value(std::int64_t(100)),
         Key::choice("particles.lattice", lattice_names(), Lattice::cubic)
-            .doc("lattice: cubic, or body-centred"),
+            .doc("lattice: cubic, or body-centred")
+            .used_unless("initial.kind", from_file),
         Key::reals("domain.lo", std::nullopt)
             .default_by(default_lo, "-0.5 per axis (noh -1, gresho and kelvin_helmholtz 0)")
-            .doc("lower corner, one value per axis"),
+            .doc("lower corner, one value per axis")
+            .used_unless("initial.kind", from_file),
         Key::reals("domain.hi", std::nullopt)
             .default_by(default_hi, "0.5 per axis (riemann: domain.lo + 0.125 across the "
                                     "tube, noh, gresho and kelvin_helmholtz 1)")
-            .doc("upper corner, one value per axis"),
+            .doc("upper corner, one value per axis")
+            .used_unless("initial.kind", from_file),
         Key::choice("domain.boundary", boundary_names(), std::nullopt)
             .default_by(
                 [](const KeyValues &v) -> std::optional<KeyValue> {
@@ -234,7 +241,8 @@ std::vector<Key> case_keys() {
                     return std::string(k == "riemann" ? "walls" : k == "noh" ? "open" : "periodic");
                 },
                 "walls for riemann, open for noh, else periodic")
-            .doc("along x for tubes (the other axes periodic), else on every axis"),
+            .doc("along x for tubes (the other axes periodic); file: the axes the file does "
+                 "not mark periodic; else every axis"),
     };
     for (auto &k : state_keys("left", 1, 1)) out.push_back(std::move(k));
     for (auto &k : state_keys("right", 0.125, 0.1)) out.push_back(std::move(k));
@@ -303,13 +311,54 @@ std::vector<Key> kelvin_helmholtz_keys() {
     };
 }
 
+/// initial.kind = "expression" (fields of x, y, z) and "file" (a snapshot).
+std::vector<Key> own_initial_keys() {
+    const std::vector<std::string> by_expression{"expression"};
+    const std::vector<std::string> xyz{"x", "y", "z"};
+    return {
+        Key::expression("initial.density", xyz, std::nullopt)
+            .doc("density rho(x, y, z) > 0; each particle's mass is rho V / N")
+            .used_when("initial.kind", by_expression)
+            .example_value(std::string("1")),
+        Key::expression("initial.vx", xyz, "0")
+            .doc("velocity along x")
+            .used_when("initial.kind", by_expression),
+        Key::expression("initial.vy", xyz, "0")
+            .doc("velocity along y")
+            .used_when("initial.kind", by_expression)
+            .used_when("domain.dimension", {"2", "3"}),
+        Key::expression("initial.vz", xyz, "0")
+            .doc("velocity along z")
+            .used_when("initial.kind", by_expression)
+            .used_when("domain.dimension", {"3"}),
+        Key::expression("initial.pressure", xyz, std::nullopt)
+            .doc("pressure p(x, y, z) >= 0")
+            .used_when("initial.kind", by_expression)
+            .used_when("eos.kind", {"ideal"})
+            .used_unless_given("initial.internal_energy")
+            .example_value(std::string("1")),
+        Key::expression("initial.internal_energy", xyz, std::nullopt)
+            .optional_key("from initial.pressure")
+            .doc("specific internal energy u(x, y, z) >= 0, instead of initial.pressure")
+            .used_when("initial.kind", by_expression)
+            .used_when("eos.kind", {"ideal"}),
+        Key::string("initial.file", std::nullopt)
+            .doc("HDF5 snapshot in the SWIFT layout: a particula snapshot or a SWIFT initial "
+                 "condition file (Coordinates, Velocities, Masses, InternalEnergy, "
+                 "SmoothingLength, ParticleIDs)")
+            .used_when("initial.kind", {"file"})
+            .example_value(std::string("ic.h5")),
+    };
+}
+
 } // namespace
 
 const io::KeyTable &keys() {
     static const io::KeyTable table("sph", [] {
         std::vector<Key> all{
             Key::integer("domain.dimension", 1, Bounds::between(1, 3)).doc("dimension of the run")};
-        for (auto *part : {settings_keys, case_keys, blast_keys, kelvin_helmholtz_keys})
+        for (auto *part :
+             {settings_keys, case_keys, blast_keys, kelvin_helmholtz_keys, own_initial_keys})
             for (auto &k : part()) all.push_back(std::move(k));
         return all;
     }());
