@@ -8,6 +8,8 @@
     sim.particles.velocity[:] *= 0.5    # the method's own memory (SPH); the next step starts there
     sim.advance_to(0.1)
     ds = particula.to_yt(s)             # a yt dataset in the case's units (1D, 2D, 3D)
+    case = particula.make_case({"method": "sph", "initial.kind": "expression", ...})
+    particula.write_ic("ic.h5", pos, m, u, box_size=1)   # for initial.kind = "file"
 
 Errors raise InputError (a bad case or argument), IoError (a file) or RunError (a run that
 failed), with the messages of the particula program.
@@ -17,6 +19,7 @@ import os as _os
 from . import _particula
 from ._particula import Error, InputError, IoError, RunError, __version__, exact, kernels, sph
 from .case import Case, cases, load_case
+from .initial import make_case, write_ic
 from .run import Run, run
 from .simulation import Particles, Simulation
 from .snapshot import Snapshot, read
@@ -36,5 +39,5 @@ def methods():
 
 
 __all__ = ["Case", "Error", "InputError", "IoError", "Particles", "Run", "RunError",
-           "Simulation", "Snapshot", "cases", "exact", "kernels", "load_case", "methods", "read",
-           "run", "sph", "to_yt", "__version__"]
+           "Simulation", "Snapshot", "cases", "exact", "kernels", "load_case", "make_case",
+           "methods", "read", "run", "sph", "to_yt", "write_ic", "__version__"]
