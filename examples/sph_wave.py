@@ -3,8 +3,9 @@
 The case is written in Python with initial.kind = "expression": density 1 + A sin(2 pi x),
 velocity A sin(2 pi x) and pressure 1/gamma + A sin(2 pi x) (sound speed 1), a wave running
 to +x in a periodic box, in 2D and 3D.  The density perturbation about its mean is compared
-with A sin(2 pi (x - t)) at t = 0.5: the L1 error, relative to A, falls about as h^2 with the
-quintic kernel (with the cubic one the lattice's zeroth-order error keeps it near 5 %).  The
+with A sin(2 pi (x - t)) at t = 0.5: the L1 error, relative to A, falls as h^1.4 to h^1.8 with
+the quintic kernel (with the cubic one the lattice's zeroth-order error keeps it near 5 %); A = 1e-5 keeps
+the error of the linear solution itself (of order A) below the levels' errors.  The
 viscosity is off: the flow is smooth.
 Run: python3 examples/sph_wave.py
 """
@@ -17,7 +18,7 @@ import numpy as np
 import particula
 from _common import quick, table
 
-A = 1e-3
+A = 1e-5
 K = 2 * math.pi
 CASE = """method = "sph"
 description = "A sound wave along x, as expressions"
@@ -68,4 +69,4 @@ with tempfile.TemporaryDirectory() as folder:
         table([(n, e, o) for n, e, o in zip(counts, errors, [float("nan")] + orders)],
               ["particles/x", "L1(drho)/A", "order"])
         assert errors[0] < 0.05, errors  # a few per cent at 32 particles per wavelength
-        assert all(o > 1.3 for o in orders), orders  # about second order
+        assert all(o > 1.3 for o in orders), orders  # between first and second order

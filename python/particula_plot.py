@@ -6,7 +6,9 @@
 Writes RUN_DIR/plot_NNNN.png for every snapshot_NNNN.h5: particles as markers, the exact
 solution (exact_NNNN.csv) and other curves (e.g. interpolant_NNNN.csv) as lines.  1D runs are
 plotted against x; 2D/3D runs against the radius from the box centre when the exact curve is
-radial (column "r"), against x when it is along the axis, and as a map of the density otherwise.
+radial (column "r") or against x when it is along the axis, beside maps of the density (or
+the first --fields field) by SPH interpolation: the map in 2D, the slice through the middle
+and the mass-weighted projection along z in 3D, with one colour scale for all frames.
 """
 import argparse
 import glob
@@ -219,91 +221,159 @@ def sph_map(particles, field, dim, lo, box, scheme=("cubic", []), pixels=256):
         return np.where(den > 0, num / den, np.nan)
 
 
+def projection_map(particles, field, lo, box, scheme, pixels=96, layers=32):
+    """3D: the mass-weighted projection of `field` along z, int rho f dz / int rho dz, from the
+    library's SPH interpolant (Shepard form) on `layers` planes through the box; in the units of
+    the field, so that it shares the slice's colour scale.  None without the package."""
+    lib = particula_package()
+    if lib is None:
+        return None
+    nx, ny, plane = map_points(2, lo, box, pixels)
+    zs = lo[2] + (np.arange(layers) + 0.5) * box[2] / layers
+    points = np.concatenate([np.column_stack([plane, np.full(len(plane), z)]) for z in zs])
+    pos = np.stack([particles[a] for a in "xyz"], axis=1)
+
+    def interpolate(values):
+        value, _ = lib.sph.interpolate(pos, particles["m"], particles["rho"], particles["h"],
+                                       values, points, kernel=scheme[0], form="shepard",
+                                       lo=list(lo), hi=list(lo + box), periodic=scheme[1])
+        return value.reshape(layers, ny, nx)
+
+    rho = interpolate(particles["rho"])
+    f = rho if field == "rho" else interpolate(particles[field])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.nansum(rho * f, axis=0) / np.nansum(np.where(np.isfinite(f), rho, 0), axis=0)
+
+
+def map_panels(fig, axes, particles, field, dim, lo, box, scheme, limits):
+    """The field as maps: in 2D the SPH interpolant on a pixel grid, in 3D the slice through
+    the middle of z and the mass-weighted projection along z; one colour scale for every
+    frame of the run (`limits`).  Without smoothing lengths, a scatter plot."""
+    vmin, vmax = (limits or {}).get(field, (None, None))
+    extent = (lo[0], lo[0] + box[0], lo[1], lo[1] + box[1])
+    label = LABELS.get(field, field)
+    if not all(k in particles for k in ("m", "rho", "h")):
+        sc = axes[0].scatter(particles["x"], particles["y"], c=particles[field], s=2.0,
+                             cmap="viridis", vmin=vmin, vmax=vmax, rasterized=True)
+        images = [(axes[0], sc, "")]
+    else:
+        images = [(axes[0], sph_map(particles, field, dim, lo, box, scheme),
+                   f"slice z = {lo[2] + 0.5 * box[2]:.3g}" if dim == 3 else "")]
+        if dim == 3 and len(axes) > 1:
+            images.append((axes[1], projection_map(particles, field, lo, box, scheme),
+                           "projection along z (mass-weighted)"))
+    for ax, image, name in images:
+        if image is None:
+            ax.set_visible(False)
+            continue
+        if isinstance(image, np.ndarray):
+            image = ax.imshow(image, origin="lower", cmap="viridis", vmin=vmin, vmax=vmax,
+                              extent=extent)
+        fig.colorbar(image, ax=ax, label=label)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x")
+        ax.set_ylabel("y")
+        if name:
+            ax.set_title(name, fontsize=9)
+
+
+def profile_abscissa(particles, exact, dim, lo, box, fields, requested):
+    """The abscissa of the profiles (x, or the radius from the box centre for a radial exact
+    solution), its name and the fields to draw (the radial or azimuthal velocity added where
+    the exact solution has it)."""
+    if not (dim > 1 and "r" in exact):
+        return particles["x"], "x", fields
+    centre = lo[:dim] + 0.5 * box[:dim]
+    pos = np.stack([particles[a] for a in "xyz"[:dim]], axis=1)
+    absc = np.linalg.norm(pos - centre, axis=1)
+    if "v" in exact and "v" not in particles and "vx" in particles:
+        vel = np.stack([particles["v" + a] for a in "xyz"[:dim]], axis=1)
+        particles["v"] = np.sum(vel * (pos - centre), axis=1) / np.maximum(absc, 1e-300)
+        if "v" not in fields:
+            fields = (fields + ["v"])[:4]
+    if "vphi" in exact and dim == 2 and "vx" in particles:
+        # The azimuthal velocity (d x v)_z / |d| against the exact one (a vortex).
+        d = pos - centre
+        particles["vphi"] = (d[:, 0] * particles["vy"] - d[:, 1] * particles["vx"]) / \
+            np.maximum(absc, 1e-300)
+        if not requested:
+            fields = [f for f in ["rho", "vphi", "p", "e"] if f in particles][:4]
+    return absc, "r", fields
+
+
+def profile_panels(axes, absc, xname, particles, fields, curves, exact):
+    """One panel per field: the particles against the abscissa, with the exact solution and
+    the other curves of the snapshot."""
+    many = absc.size > 5000
+    for ax, field in zip(axes, fields):
+        ax.plot(absc, particles[field], ".", ms=1.0 if many else 3.0, alpha=0.5 if many else 0.9,
+                color="tab:blue", label="particles", rasterized=many)
+        for name, curve in curves.items():
+            if field in curve and xname in curve:
+                style = dict(color="k", lw=1.3) if name == "exact" else dict(color="tab:orange", lw=0.9)
+                ax.plot(curve[xname], curve[field], "-", label=name, **style)
+        # An exact solution that is singular somewhere (Sedov's e at r = 0) must not
+        # flatten the particles: then the particles' range sets the axis.
+        vals = particles[field][np.isfinite(particles[field])]
+        ex = exact.get(field)
+        if vals.size and ex is not None and np.nanmax(np.abs(ex)) > 5 * max(np.abs(vals).max(), 1e-300):
+            lo_, hi_ = vals.min(), vals.max()
+            pad = 0.05 * (hi_ - lo_ if hi_ > lo_ else max(abs(hi_), 1.0))
+            ax.set_ylim(lo_ - pad, hi_ + pad)
+        ax.set_xlabel(xname)
+        ax.set_ylabel(LABELS.get(field, field))
+        ax.grid(alpha=0.3)
+        ax.legend(loc="best", fontsize=8)
+
+
+def snapshot_figure(particles, curves, dim, lo, box, requested, scheme, limits):
+    """Profiles against the exact solution (1D, radial, or along x) and, in 2D and 3D, maps of
+    the first requested field (density by default) beside them."""
+    fields = choose_fields(particles, curves, requested)
+    exact = curves.get("exact", {})
+    profiles = dim == 1 or "r" in exact or "x" in exact
+    absc, xname, fields = (profile_abscissa(particles, exact, dim, lo, box, fields, requested)
+                           if profiles else (None, None, []))
+    map_field = None
+    if dim > 1:
+        map_field = next((f for f in (requested or ["rho"]) + fields if f in particles), None)
+    maps = 0 if map_field is None else (2 if dim == 3 else 1)
+    n = len(fields) + maps
+    if n == 0:
+        return None
+    ncol = 1 if n == 1 else 2 if n <= 4 else 3
+    nrow = (n + ncol - 1) // ncol
+    fig, axes = plt.subplots(nrow, ncol, figsize=(6.0 * ncol, (3.8 if not maps else 4.6) * nrow),
+                             squeeze=False)
+    panels = list(axes.flat)
+    profile_panels(panels[: len(fields)], absc, xname, particles, fields, curves, exact)
+    if maps:
+        map_panels(fig, panels[len(fields): n], particles, map_field, dim, lo, box, scheme,
+                   limits)
+    for ax in panels[n:]:
+        ax.set_visible(False)
+    return fig
+
+
 def plot_snapshot(run_dir, index, requested, title, limits=None):
     h5_path = os.path.join(run_dir, f"snapshot_{index:04d}.h5")
     csv_path = os.path.join(run_dir, f"snapshot_{index:04d}.csv")
     curves = curves_for(run_dir, index)
+    scheme = ("cubic", [])
     if h5py is not None and os.path.exists(h5_path):
         dim, time, lo, box, particles = read_h5(h5_path)
+        scheme = read_scheme(h5_path)
     else:
         particles = read_csv(csv_path)
         dim, time, lo, box = 1, float("nan"), np.zeros(3), np.zeros(3)
-    fields = choose_fields(particles, curves, requested)
     exact = curves.get("exact", {})
-    radial = dim > 1 and "r" in exact
     if dim == 1 and not requested and "depth" in particles and "b" in particles:
         fig = water_figure(particles, exact)
-    elif dim == 1 or radial or "x" in exact:
-        if radial:
-            centre = lo[:dim] + 0.5 * box[:dim]
-            pos = np.stack([particles[a] for a in "xyz"[:dim]], axis=1)
-            absc = np.linalg.norm(pos - centre, axis=1)
-            xname = "r"
-            if "v" in exact and "v" not in particles and "vx" in particles:
-                vel = np.stack([particles["v" + a] for a in "xyz"[:dim]], axis=1)
-                particles["v"] = np.sum(vel * (pos - centre), axis=1) / np.maximum(absc, 1e-300)
-                if "v" not in fields:
-                    fields = (fields + ["v"])[:4]
-            if "vphi" in exact and dim == 2 and "vx" in particles:
-                # The azimuthal velocity (d x v)_z / |d| against the exact one (a vortex).
-                d = pos - centre
-                particles["vphi"] = (d[:, 0] * particles["vy"] - d[:, 1] * particles["vx"]) / \
-                    np.maximum(absc, 1e-300)
-                if not requested:
-                    fields = [f for f in ["rho", "vphi", "p", "e"] if f in particles][:4]
-        else:
-            absc = particles["x"]
-            xname = "x"
-        if not fields:
-            print(f"particula_plot: no field to plot in snapshot {index}", file=sys.stderr)
-            return None
-        n = len(fields)
-        ncol = 2 if n > 1 else 1
-        nrow = (n + 1) // 2
-        fig, axes = plt.subplots(nrow, ncol, figsize=(6.0 * ncol, 3.8 * nrow), squeeze=False)
-        many = absc.size > 5000
-        for ax, field in zip(axes.flat, fields):
-            ax.plot(absc, particles[field], ".", ms=1.0 if many else 3.0, alpha=0.5 if many else 0.9,
-                    color="tab:blue", label="particles", rasterized=many)
-            for name, curve in curves.items():
-                if field in curve and xname in curve:
-                    style = dict(color="k", lw=1.3) if name == "exact" else dict(color="tab:orange", lw=0.9)
-                    ax.plot(curve[xname], curve[field], "-", label=name, **style)
-            # An exact solution that is singular somewhere (Sedov's e at r = 0) must not
-            # flatten the particles: then the particles' range sets the axis.
-            vals = particles[field][np.isfinite(particles[field])]
-            ex = exact.get(field)
-            if vals.size and ex is not None and np.nanmax(np.abs(ex)) > 5 * max(np.abs(vals).max(), 1e-300):
-                lo_, hi_ = vals.min(), vals.max()
-                pad = 0.05 * (hi_ - lo_ if hi_ > lo_ else max(abs(hi_), 1.0))
-                ax.set_ylim(lo_ - pad, hi_ + pad)
-            ax.set_xlabel(xname)
-            ax.set_ylabel(LABELS.get(field, field))
-            ax.grid(alpha=0.3)
-            ax.legend(loc="best", fontsize=8)
-        for ax in list(axes.flat)[n:]:
-            ax.set_visible(False)
     else:
-        field = (requested or ["rho"])[0]
-        if field not in particles:
-            field = fields[0] if fields else None
-        if field is None:
-            return None
-        fig, ax = plt.subplots(figsize=(6.5, 5.5))
-        vmin, vmax = (limits or {}).get(field, (None, None))  # one scale for every frame
-        if all(k in particles for k in ("m", "rho", "h")):
-            image = sph_map(particles, field, dim, lo, box, read_scheme(h5_path))
-            sc = ax.imshow(image, origin="lower", cmap="viridis", vmin=vmin, vmax=vmax,
-                           extent=(lo[0], lo[0] + box[0], lo[1], lo[1] + box[1]))
-            if dim == 3:
-                ax.set_title(f"slice z = {lo[2] + 0.5 * box[2]:.3g}", fontsize=9)
-        else:
-            sc = ax.scatter(particles["x"], particles["y"], c=particles[field], s=2.0,
-                            cmap="viridis", vmin=vmin, vmax=vmax, rasterized=True)
-        fig.colorbar(sc, ax=ax, label=LABELS.get(field, field))
-        ax.set_aspect("equal")
-        ax.set_xlabel("x")
-        ax.set_ylabel("y")
+        fig = snapshot_figure(particles, curves, dim, lo, box, requested, scheme, limits)
+    if fig is None:
+        print(f"particula_plot: no field to plot in snapshot {index}", file=sys.stderr)
+        return None
     fig.suptitle(f"{title}   t = {time:.4g}")
     fig.tight_layout()
     out = os.path.join(run_dir, f"plot_{index:04d}.png")
