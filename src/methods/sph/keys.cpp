@@ -314,30 +314,30 @@ std::vector<Key> kelvin_helmholtz_keys() {
 /// initial.kind = "expression" (fields of x, y, z) and "file" (a snapshot).
 std::vector<Key> own_initial_keys() {
     const std::vector<std::string> by_expression{"expression"};
-    const std::vector<std::string> xyz{"x", "y", "z"};
+    const std::vector<std::string> coordinates{"x", "y", "z"};
     return {
-        Key::expression("initial.density", xyz, std::nullopt)
+        Key::expression("initial.density", coordinates, std::nullopt)
             .doc("density rho(x, y, z) > 0; each particle's mass is rho V / N")
             .used_when("initial.kind", by_expression)
             .example_value(std::string("1")),
-        Key::expression("initial.vx", xyz, "0")
+        Key::expression("initial.vx", coordinates, "0")
             .doc("velocity along x")
             .used_when("initial.kind", by_expression),
-        Key::expression("initial.vy", xyz, "0")
+        Key::expression("initial.vy", coordinates, "0")
             .doc("velocity along y")
             .used_when("initial.kind", by_expression)
             .used_when("domain.dimension", {"2", "3"}),
-        Key::expression("initial.vz", xyz, "0")
+        Key::expression("initial.vz", coordinates, "0")
             .doc("velocity along z")
             .used_when("initial.kind", by_expression)
             .used_when("domain.dimension", {"3"}),
-        Key::expression("initial.pressure", xyz, std::nullopt)
+        Key::expression("initial.pressure", coordinates, std::nullopt)
             .doc("pressure p(x, y, z) >= 0")
             .used_when("initial.kind", by_expression)
             .used_when("eos.kind", {"ideal"})
             .used_unless_given("initial.internal_energy")
             .example_value(std::string("1")),
-        Key::expression("initial.internal_energy", xyz, std::nullopt)
+        Key::expression("initial.internal_energy", coordinates, std::nullopt)
             .optional_key("from initial.pressure")
             .doc("specific internal energy u(x, y, z) >= 0, instead of initial.pressure")
             .used_when("initial.kind", by_expression)
