@@ -91,6 +91,9 @@ Geometry<D> read_geometry(io::KeyReader &in, const std::string &kind) {
     Geometry<D> g;
     g.count = std::size_t(in.integer("particles.count"));
     g.lattice = in.choice("particles.lattice", lattice_names());
+    if (g.lattice == Lattice::relaxed && kind != "expression")
+        in.fail("particles.lattice", "relaxed (a glass) is for initial.kind = \"expression\"; "
+                                     "here cubic or bcc");
     g.lo = read_vec<D>(in, "domain.lo");
     g.hi = read_vec<D>(in, "domain.hi");
     for (int a = 0; a < D; ++a)

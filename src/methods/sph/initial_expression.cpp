@@ -65,7 +65,9 @@ InitialData<D> expression_initial(io::KeyReader &in, const Box<D> &box,
     ic.boundary = boundary;
     // As uniform_box: `count` points along x (a body-centred cell holds two).
     const Real cell = kind == Lattice::bcc ? std::pow(Real(2), Real(1) / Real(D)) : Real(1);
-    ic.x = lattice<D>(box.lo, box.hi, box.length(0) / Real(count) * cell, kind);
+    const Real spacing = box.length(0) / Real(count) * cell;
+    ic.x = kind == Lattice::relaxed ? relaxed_points<D>(box, spacing)
+                                    : lattice<D>(box.lo, box.hi, spacing, kind);
     const std::size_t n = ic.x.size();
     const Real volume = box.volume();
     const Real h = s.eta * std::pow(volume / Real(n), Real(1) / Real(D));

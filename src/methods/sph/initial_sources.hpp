@@ -4,6 +4,7 @@
 // own, or SWIFT's initial-condition files (initial_file.cpp).
 #include <array>
 #include <cstddef>
+#include <vector>
 
 #include "particula/core/box.hpp"
 #include "particula/io/keys.hpp"
@@ -19,6 +20,12 @@ template <int D>
 InitialData<D> expression_initial(io::KeyReader &in, const Box<D> &box,
                                   const std::array<Boundary, D> &boundary, std::size_t count,
                                   Lattice lattice, const Settings &s);
+
+/// A glass of the points of a cubic lattice of the given spacing over the box
+/// (particles.lattice = "relaxed"), the same on every run; `iterations` steps of the
+/// relaxation (0: the random start).
+template <int D>
+std::vector<Vec<D>> relaxed_points(const Box<D> &box, Real spacing, int iterations = 120);
 
 /// The particles of initial.file, with the box of its header; `kind` (domain.boundary) applies
 /// to the axes the file does not mark periodic.  Values are converted from the file's units to

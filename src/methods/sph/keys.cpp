@@ -59,7 +59,8 @@ const io::EnumNames<Boundary> &boundary_names() {
 }
 
 const io::EnumNames<Lattice> &lattice_names() {
-    static const io::EnumNames<Lattice> names{{Lattice::cubic, "cubic"}, {Lattice::bcc, "bcc"}};
+    static const io::EnumNames<Lattice> names{
+        {Lattice::cubic, "cubic"}, {Lattice::bcc, "bcc"}, {Lattice::relaxed, "relaxed"}};
     return names;
 }
 
@@ -223,7 +224,7 @@ std::vector<Key> case_keys() {
             .used_unless("initial.kind", from_file)
             .example_value(std::int64_t(100)),
         Key::choice("particles.lattice", lattice_names(), Lattice::cubic)
-            .doc("lattice: cubic, or body-centred")
+            .doc("lattice: cubic, body-centred, or relaxed (a glass; initial.kind = expression)")
             .used_unless("initial.kind", from_file),
         Key::reals("domain.lo", std::nullopt)
             .default_by(default_lo, "-0.5 per axis (noh -1, gresho and kelvin_helmholtz 0)")

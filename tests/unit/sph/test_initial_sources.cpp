@@ -2,19 +2,25 @@
 // read from a snapshot in the SWIFT layout.  A Gresho vortex written as expressions is the
 // built-in one bit for bit; a run started from its own t = 0 snapshot is the original run bit
 // for bit; bad expressions and bad files are input errors naming the key.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "initial_sources.hpp"
 #include "particula/io/config.hpp"
 #include "particula/io/hdf5_snapshot.hpp"
+#include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/factory.hpp"
+#include "particula/methods/sph/simulation.hpp"
 
 using namespace particula;
 namespace fs = std::filesystem;
@@ -310,4 +316,77 @@ TEST(SphInitialFile, MissingAndIllFormedFilesAreInputErrors) {
     for (const char *set : {"domain.lo=[0, 0]", "particles.count=10"})
         EXPECT_THROW(make(file_case(2, two, "periodic"), {set}), InputError) << set;
     EXPECT_EQ(make(file_case(2, two, "periodic"))->particle_count(), sim->particle_count());
+}
+
+/// The rms and the largest relative deviation of the SPH densities of equal-mass particles at
+/// the given points of the unit square from their mean (a uniform gas).
+std::pair<Real, Real> density_scatter(std::vector<Vec<2>> points, bool walls) {
+    sph::InitialData<2> ic;
+    ic.box = Box<2>(Vec<2>{{0, 0}}, Vec<2>{{1, 1}}, {!walls, !walls});
+    const auto kind = walls ? sph::Boundary::wall : sph::Boundary::periodic;
+    ic.boundary = {kind, kind};
+    const std::size_t n = points.size();
+    ic.x = std::move(points);
+    ic.v.assign(n, Vec<2>{});
+    ic.m.assign(n, 1.0 / Real(n));
+    ic.e.assign(n, 1.0);
+    ic.h.assign(n, 1.2 / std::sqrt(Real(n)));
+    const Snapshot s =
+        sph::make_simulation<2>(ic, sph::Settings{}, kernels::kernel_kind<kernels::CubicSpline>)
+            ->snapshot();
+    const auto &rho = field(s, "Densities");
+    Real mean = 0, var = 0, worst = 0;
+    for (Real r : rho) mean += r / Real(n);
+    for (Real r : rho) {
+        var += (r / mean - 1) * (r / mean - 1) / Real(n);
+        worst = std::max(worst, std::abs(r / mean - 1));
+    }
+    return {std::sqrt(var), worst};
+}
+
+TEST(SphInitialExpression, TheRelaxedLatticeIsAGlass) {
+    // The glass: every point inside the box, none closer than half the mean spacing d to
+    // another, the same on every run, and the SPH densities of a uniform gas on it about ten
+    // times closer to uniform than on its random start (no lattice symmetry cancels the
+    // kernel sums' errors on either).
+    for (const bool walls : {false, true}) {
+        SCOPED_TRACE(walls ? "walls" : "periodic");
+        const std::string text =
+            std::string("[domain]\ndimension = 2\nlo = [0, 0]\nhi = [1, 1]\nboundary = \"") +
+            (walls ? "walls" : "periodic") +
+            "\"\n[initial]\nkind = \"expression\"\ndensity = \"1\"\npressure = \"1\"\n"
+            "[particles]\ncount = 24\nlattice = \"relaxed\"\n";
+        const Snapshot a = make(text)->snapshot(), b = make(text)->snapshot();
+        EXPECT_EQ(a.coordinates, b.coordinates);
+        ASSERT_EQ(a.size(), 24u * 24u);
+        const Real d = 1.0 / 24;
+        Real closest = 1;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            for (int k = 0; k < 2; ++k) {
+                EXPECT_GE(a.coordinates[i][k], 0);
+                EXPECT_LT(a.coordinates[i][k], 1);
+            }
+            for (std::size_t j = 0; j < i; ++j) {
+                Real r2 = 0;
+                for (int k = 0; k < 2; ++k) {
+                    Real dx = std::abs(a.coordinates[i][k] - a.coordinates[j][k]);
+                    if (!walls) dx = std::min(dx, 1 - dx);
+                    r2 += dx * dx;
+                }
+                closest = std::min(closest, std::sqrt(r2));
+            }
+        }
+        EXPECT_GT(closest, 0.5 * d);
+        const Box<2> box(Vec<2>{{0, 0}}, Vec<2>{{1, 1}}, {!walls, !walls});
+        const auto [rms_random, max_random] =
+            density_scatter(sph::relaxed_points<2>(box, d, 0), walls);
+        const auto [rms_glass, max_glass] = density_scatter(sph::relaxed_points<2>(box, d), walls);
+        EXPECT_LT(rms_glass, rms_random / 8);
+        EXPECT_LT(max_glass, max_random / 5);
+        std::printf("%s: closest pair %.2f d; density rms %.2f %% (random start %.1f %%), "
+                    "max %.1f %% (%.0f %%)\n",
+                    walls ? "walls" : "periodic", closest / d, 100 * rms_glass, 100 * rms_random,
+                    100 * max_glass, 100 * max_random);
+    }
+    EXPECT_THROW(make(gresho_built_in, {"particles.lattice=\"relaxed\""}), InputError);
 }

@@ -14,7 +14,7 @@
 
 namespace particula::sph {
 
-enum class Lattice { cubic, bcc };
+enum class Lattice { cubic, bcc, relaxed }; ///< relaxed: a glass (initial_expression)
 enum class Contrast { spacing, mass };
 
 /// Points of a lattice filling [lo, hi): along each axis n = round(L / spacing) cells of side
