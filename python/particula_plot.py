@@ -304,6 +304,8 @@ def profile_abscissa(particles, exact, dim, lo, box, fields, requested):
 def profile_panels(axes, absc, xname, particles, fields, curves, exact):
     """One panel per field: the particles against the abscissa, with the exact solution and
     the other curves of the snapshot."""
+    if not fields:
+        return
     many = absc.size > 5000
     for ax, field in zip(axes, fields):
         ax.plot(absc, particles[field], ".", ms=1.0 if many else 3.0, alpha=0.5 if many else 0.9,

@@ -79,3 +79,14 @@ def test_convergence_orders_at_round_off_are_marked_as_such(tmp_path):
     finally:
         sys.argv = argv
     assert (tmp_path / "c.png").stat().st_size > 0
+
+
+def test_a_2d_snapshot_without_an_exact_solution_is_one_map():
+    plot = script("particula_plot")
+    c = (np.arange(8) + 0.5) / 8
+    x, y = (a.ravel() for a in np.meshgrid(c, c, indexing="ij"))
+    parts = {"x": x, "y": y, "m": np.full(x.size, 1 / 64), "rho": 1 + x, "h": np.full(x.size, 0.15)}
+    lo, box = np.zeros(3), np.array([1.0, 1.0, 1.0])
+    fig = plot.snapshot_figure(parts, {}, 2, lo, box, [], ("cubic", [True, True]), {})
+    images = [im for ax in fig.axes for im in ax.get_images()]
+    assert len(images) == 1 and fig.axes[0].get_xlabel() == "x"
