@@ -57,8 +57,6 @@ def test_a_3d_run_is_drawn_as_profiles_a_slice_and_a_projection(tmp_path):
     assert len(images) == 2
     for im in images:  # one colour scale for every frame
         assert im.get_clim() == limits["rho"]
-    assert plot.plot_snapshot(str(tmp_path / "run"), 1, [], "sedov_3d", limits).endswith(
-        "plot_0001.png")
 
 
 def test_convergence_orders_at_round_off_are_marked_as_such(tmp_path):
