@@ -126,12 +126,13 @@ void ParticleSolver::chain(std::vector<Node> &nodes, std::vector<char> &flags) c
     std::vector<char> ring_flags;
     ring.reserve(m_count);
     for (std::size_t i = m_head;;) {
-        if (is_shock(i)) { // a jump: both states at the shock
+        // A shock particle is a jump of its two states, already located: flag 0.
+        if (is_shock(i)) {
             ring.push_back({pos(i), u_left(i)});
-            ring_flags.push_back(1);
+            ring_flags.push_back(0);
         }
         ring.push_back({pos(i), u_right(i)});
-        ring_flags.push_back(m_shock[i]);
+        ring_flags.push_back(is_shock(i) ? 0 : m_shock[i]);
         i = m_next[i];
         if (i == none || i == m_head) break;
     }

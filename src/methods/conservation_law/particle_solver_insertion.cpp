@@ -50,7 +50,8 @@ void ParticleSolver::prune_ends() {
     while (m_count > 2) {
         const std::size_t a = m_head, b = m_next[a];
         if (!(pos(b) < m_settings.lo)) break;
-        m_removed_area += (pos(b) - pos(a)) * f.average(m_u[a], m_u[b]);
+        m_removed_area += (pos(b) - pos(a)) * f.average(m_u[a], u_left(b));
+        if (is_shock(b)) end_shock(b, u_right(b));
         erase(a);
         ++m_counters.removals;
         changed = true;
@@ -58,12 +59,26 @@ void ParticleSolver::prune_ends() {
     while (m_count > 2) {
         const std::size_t b = m_tail, a = m_prev[b];
         if (!(pos(a) > m_settings.hi)) break;
-        m_removed_area += (pos(b) - pos(a)) * f.average(m_u[a], m_u[b]);
+        m_removed_area += (pos(b) - pos(a)) * f.average(u_right(a), m_u[b]);
+        if (is_shock(a)) end_shock(a, u_left(a));
         erase(b);
         ++m_counters.removals;
         changed = true;
     }
     if (changed) schedule_inflow();
+}
+
+void ParticleSolver::end_shock(std::size_t i, Real u) {
+    // A shock particle that has left the domain becomes the end particle with its inner state:
+    // that point of the inner interpolant moves on its characteristic (Lemma 14), so the
+    // solution inside is unchanged; the jump and what lies beyond it leave with the area
+    // counted by the caller.
+    const Real x = pos(i);
+    m_kind[i] = 0;
+    m_shock[i] = 0;
+    set_state(i, x, u);
+    if (has_prev(i)) schedule_pair(m_prev[i]);
+    schedule_pair(i);
 }
 
 } // namespace particula::conservation_law

@@ -65,14 +65,6 @@ Real ParticleSolver::solve_merge(Real xp, Real up, bool with_p, Real xm, Real xq
 void ParticleSolver::merge(std::size_t i) {
     if (m_count <= (periodic() ? 4u : 2u)) return;
     const flux::Flux &f = m_settings.flux;
-    if (m_has_inflection && (is_inflection(i) || is_inflection(m_next[i]))) {
-        if (!is_inflection(i))
-            throw RunError(fmt::format("conservation law: at t = {} an inflection particle was "
-                                       "overtaken, impossible for f''' < 0 at u*",
-                                       m_t));
-        inflection_merge(i);
-        return;
-    }
     const std::size_t j = m_next[i];
     const bool with_p = has_prev(i);
     const bool with_q = has_next(j);

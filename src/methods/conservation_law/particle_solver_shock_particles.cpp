@@ -21,10 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
-
-#include "particula/core/error.hpp"
+#include <utility>
 
 namespace particula::conservation_law {
 
@@ -102,21 +99,6 @@ Real ParticleSolver::shock_position(std::size_t i, Real t) const {
     return std::abs(glo) < std::abs(ghi) ? lo : hi;
 }
 
-bool ParticleSolver::ghost_emerged(std::size_t i, Real t) const {
-    // W's bracket ends at a ghost when the ghost has come back through the shock: the shock
-    // is then tangent to the characteristics on that side (Oleinik's equality case) and sheds
-    // them, a rarefaction attached to a shock of changing strength.  Only across an inflection
-    // point; with one curvature the Lax condition keeps every ghost beyond its shock.
-    const ShockParticle &s = m_sp[i];
-    if (!m_has_inflection || !is_shock(i) || !(t > s.t0)) return false;
-    const Real xa = left_end(i).at(t), xb = right_end(i).at(t);
-    const Real xl = s.left.at(t), xr = s.right.at(t);
-    if (!(std::min(xb, xl) > std::max(xa, xr))) return false;
-    const Real goal = s.target(t);
-    auto g = [&](Real x) { return jump_sign(i, x, t) * (shock_area(i, x, t) - goal); };
-    return (xr > xa && g(xr) < 0) || (xl < xb && g(xl) > 0);
-}
-
 Real ParticleSolver::shock_x(std::size_t i) const {
     if (m_sx_epoch[i] != m_epoch || m_sx_t[i] != m_t) {
         m_sx[i] = shock_position(i, m_t);
@@ -142,13 +124,17 @@ void ParticleSolver::schedule_shock_pair(std::size_t i) {
     const std::size_t j = m_next[i];
     const Real shift = wraps(i) ? period() : 0, d_max = m_settings.d_max;
     auto gap = [&](Real t) { return pos_at(j, t) + shift - pos_at(i, t); };
-    auto emerged = [&](Real t) { return ghost_emerged(i, t) || ghost_emerged(j, t); };
-    auto happened = [&](Real t) {
-        const Real g = gap(t);
-        return g <= 0 || g >= d_max || emerged(t);
+    // A shock held at the end of its bracket by a neighbour touches it up to the rounding of
+    // the two positions (across the periodic seam they are computed in different frames).
+    auto touching = [&](Real t) {
+        const Real tol =
+            8 * std::numeric_limits<Real>::epsilon() * (1 + std::abs(pos_at(i, t)) + shift);
+        return gap(t) <= tol;
     };
+    auto emerged = [&](Real t) { return emerged_side(i, t) != 0 || emerged_side(j, t) != 0; };
+    auto happened = [&](Real t) { return touching(t) || gap(t) >= d_max || emerged(t); };
     auto push = [&](Real t) {
-        const EventKind kind = gap(t) <= 0 || emerged(t) ? EventKind::collision : EventKind::insert;
+        const EventKind kind = touching(t) || emerged(t) ? EventKind::collision : EventKind::insert;
         m_queue.push({t, kind, i, j, m_version[i], m_version[j]});
     };
     // Double the step from a fraction of the time to cross d_max at the fastest speed.
@@ -161,7 +147,7 @@ void ParticleSolver::schedule_shock_pair(std::size_t i) {
     Real lo = m_t, dt = Real(1e-3) * d_max / speed;
     // A pair that starts at one point and separates (the fan at the back of a shock born at
     // an inflection particle) has no collision now.
-    if (happened(m_t) && (gap(m_t) > 0 || happened(m_t + dt))) return push(m_t);
+    if (happened(m_t) && (!touching(m_t) || happened(m_t + dt))) return push(m_t);
     for (int k = 0; k < 80; ++k, dt *= 2) {
         const Real hi = m_t + dt;
         if (!happened(hi)) {
@@ -210,16 +196,28 @@ void ParticleSolver::absorb(std::size_t i) {
     const std::size_t j = m_next[i];
     const bool from_left = is_shock(j);
     const std::size_t s = from_left ? j : i, p = from_left ? i : j;
+    if (!periodic() && (p == m_head || p == m_tail)) {
+        // The shock reaches the end of a bounded chain: it leaves the domain.
+        m_removed_area += from_left ? (pos(s) - pos(p)) * f.average(m_u[p], u_left(s))
+                                    : (pos(p) - pos(s)) * f.average(u_right(s), m_u[p]);
+        end_shock(s, from_left ? u_right(s) : u_left(s));
+        erase(p);
+        ++m_counters.removals;
+        schedule_inflow();
+        return;
+    }
     ShockParticle &sp = m_sp[s];
     Real w = sp.target(m_t);
     if (from_left) {
         // The left interpolant's area over [x_p, x_gl] leaves W; p becomes the left ghost.
         const Characteristic a = left_end(s);
         w -= (sp.left.at(m_t) - a.at(m_t)) * f.average(a.u, sp.left.u);
+        sp.absorbed_left.push_back(sp.left);
         sp.left = a;
     } else {
         const Characteristic b = right_end(s);
         w -= (b.at(m_t) - sp.right.at(m_t)) * f.average(sp.right.u, b.u);
+        sp.absorbed_right.push_back(sp.right);
         sp.right = b;
     }
     restart_shock(sp, w);
@@ -241,6 +239,10 @@ void ParticleSolver::merge_shocks(std::size_t i) {
     const Real w = a.target(m_t) + m_sp[j].target(m_t) -
                    (gl.at(m_t) - a.right.at(m_t)) * f.average(a.right.u, gl.u);
     a.right = gr;
+    // The characteristics absorbed between the two shocks are gone; j's outer ones stay.
+    a.absorbed_right = std::move(m_sp[j].absorbed_right);
+    if (wraps(i))
+        for (Characteristic &c : a.absorbed_right) c.X += period();
     restart_shock(a, w);
     touch(i);
     erase(j);
@@ -255,6 +257,8 @@ void ParticleSolver::settle_shock(std::size_t i) {
         // The jump has vanished: an ordinary particle on the solution.
         const Real x = pos(i);
         m_kind[i] = 0;
+        m_shock[i] = 0;
+        ++m_counters.vanished;
         set_state(i, x, Real(0.5) * (ul + ur));
     }
     // The pairs whose events depend on i: its own two, and the outer pair of a shock
@@ -282,14 +286,7 @@ void ParticleSolver::settle_shock(std::size_t i) {
 void ParticleSolver::shock_collide(std::size_t i) {
     const std::size_t j = m_next[i];
     for (const std::size_t k : {i, j})
-        if (ghost_emerged(k, m_t))
-            throw InputError(fmt::format(
-                "conservation law: at t = {} the shock particle at x = {} became tangent to the "
-                "characteristics behind it (a rarefaction attached to a shock whose strength "
-                "changes, across the inflection point u = {} of flux '{}'); shocks = "
-                "\"shock_particles\" follows attached rarefactions that are centred (Riemann "
-                "data) only: use shocks = \"merge\" for these data",
-                m_t, pos(k), m_ustar, m_settings.flux.name()));
+        if (emerged_side(k, m_t) != 0) return shed(k);
     if (m_count <= (periodic() ? 4u : 2u)) return;
     if (!is_shock(i) && !is_shock(j))
         create_shock(i);

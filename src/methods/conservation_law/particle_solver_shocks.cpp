@@ -28,7 +28,10 @@ void ParticleSolver::schedule_collision(std::size_t i, std::size_t j, Real gap0)
 void ParticleSolver::collide(std::size_t i) {
     switch (m_settings.shocks) {
     case ShockTreatment::merge:
-        merge(i);
+        if (tracked_collision(i))
+            shock_collide(i);
+        else
+            merge(i);
         return;
     case ShockTreatment::shock_particles:
         shock_collide(i);
@@ -37,6 +40,14 @@ void ParticleSolver::collide(std::size_t i) {
         break; // never scheduled
     }
     PARTICULA_ASSERT(false);
+}
+
+bool ParticleSolver::tracked_collision(std::size_t i) const {
+    if (!m_has_inflection) return false;
+    const std::size_t j = m_next[i];
+    const bool near_shock = is_shock(i) || is_shock(j) || (has_prev(i) && is_shock(m_prev[i])) ||
+                            (has_next(j) && is_shock(m_next[j]));
+    return near_shock || is_inflection(i) || is_inflection(j);
 }
 
 std::vector<Node> ParticleSolver::located_solution() const {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -52,8 +53,16 @@ class RiemannExact
 TEST_P(RiemannExact, InterpolantMatchesToRoundOff) {
     const auto [flux, ul, ur, shocks] = GetParam();
     auto sim = make(riemann_case(flux, ul, ur, shocks));
+    auto *cl = dynamic_cast<ConservationLawSimulation *>(sim.get());
+    ASSERT_NE(cl, nullptr);
+    const Real a0 = cl->solver().conserved_area();
     for (Real t : {0.05, 0.2, 0.3}) {
-        run_to(*sim, t);
+        while (sim->time() < t) {
+            sim->step(t);
+            // Eq. (8): the area between the end particles changes by the boundary fluxes only.
+            ASSERT_NEAR(cl->solver().conserved_area(), a0, 1e-13 * (1 + std::abs(a0)))
+                << flux << " " << ul << " " << ur << " " << shocks << " t=" << sim->time();
+        }
         ASSERT_DOUBLE_EQ(sim->time(), t);
         const auto e = sim->errors();
         ASSERT_EQ(e.size(), 1u);
@@ -67,6 +76,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(std::tuple{"burgers", 1.0, -0.5, "merge"},
                       std::tuple{"burgers", 1.0, -0.5, "track"},
                       std::tuple{"burgers", -0.5, 1.0, "merge"}, // transonic rarefaction
+                      std::tuple{"burgers", -0.5, 1.0, "envelope"},
+                      std::tuple{"burgers", -0.5, 1.0, "shock_particles"},
                       std::tuple{"burgers", 0.2, 1.0, "merge"},
                       std::tuple{"burgers", 0.2, 1.0, "track"},
                       std::tuple{"traffic", 0.2, 0.9, "merge"}, // red light: shock
@@ -97,20 +108,26 @@ INSTANTIATE_TEST_SUITE_P(
 
 // Buckley-Leverett Riemann data across the inflection point: the admissible wave is a shock
 // (Oleinik's chord condition) or a shock attached to a rarefaction at the tangency point (Welge).
-// Both tracking treatments are exact: the shock particle keeps the fan behind it and sits where
-// the area is exact; the envelope takes the equal-area jump of the one fold.
+// Every treatment is exact: the shock particle keeps the fan behind it and sits where the area
+// is exact (merge tracks the shocks that meet an inflection particle the same way); the
+// envelope takes the equal-area jump of the one fold.
 INSTANTIATE_TEST_SUITE_P(
     BuckleyLeverettAcrossInflection, RiemannExact,
-    ::testing::Values(std::tuple{"buckley_leverett", 1.0, 0.0, "shock_particles"},
+    ::testing::Values(std::tuple{"buckley_leverett", 1.0, 0.0, "merge"},
                       std::tuple{"buckley_leverett", 1.0, 0.0, "envelope"},
-                      std::tuple{"buckley_leverett", 0.0, 1.0, "shock_particles"},
+                      std::tuple{"buckley_leverett", 1.0, 0.0, "shock_particles"},
+                      std::tuple{"buckley_leverett", 0.0, 1.0, "merge"},
                       std::tuple{"buckley_leverett", 0.0, 1.0, "envelope"},
-                      std::tuple{"buckley_leverett", 0.9, 0.1, "shock_particles"}, // pure shock
+                      std::tuple{"buckley_leverett", 0.0, 1.0, "shock_particles"},
+                      std::tuple{"buckley_leverett", 0.9, 0.1, "merge"},
                       std::tuple{"buckley_leverett", 0.9, 0.1, "envelope"},
-                      std::tuple{"buckley_leverett", 0.1, 0.9, "shock_particles"},
+                      std::tuple{"buckley_leverett", 0.9, 0.1, "shock_particles"},
+                      std::tuple{"buckley_leverett", 0.1, 0.9, "merge"},
                       std::tuple{"buckley_leverett", 0.1, 0.9, "envelope"},
-                      std::tuple{"buckley_leverett", 0.45, 0.3, "shock_particles"},
-                      std::tuple{"buckley_leverett", 0.45, 0.3, "envelope"}));
+                      std::tuple{"buckley_leverett", 0.1, 0.9, "shock_particles"},
+                      std::tuple{"buckley_leverett", 0.45, 0.3, "merge"},
+                      std::tuple{"buckley_leverett", 0.45, 0.3, "envelope"},
+                      std::tuple{"buckley_leverett", 0.45, 0.3, "shock_particles"}));
 
 TEST(ParticleSolver, PeriodicAreaIsConservedThroughMergesAndInsertions) {
     for (const char *shocks : {"merge", "track", "shock_particles"}) {
@@ -199,11 +216,11 @@ TEST(ParticleSolver, TotalVariationNeverIncreases) {
     }
 }
 
-// Sect. 6: Buckley-Leverett u = 1 | 0 crosses the inflection point; inflection particles and
-// the special merge keep the area to round-off, the total variation non-increasing at every
-// event, and the error against the convex-hull solution converges.
-TEST(ParticleSolver, BuckleyLeverettInflectionParticles) {
-    std::vector<Real> l1;
+// Sect. 6: Buckley-Leverett u = 1 | 0 crosses the inflection point.  merge meets the inflection
+// particle with a shock particle, which cuts the fan at the Welge point: exact at every count
+// (the special merge of the paper's Theorem 29 moves particles off their characteristics and is
+// first order), the area kept to round-off and the total variation non-increasing at every event.
+TEST(ParticleSolver, BuckleyLeverettMergeIsExactAtEveryCount) {
     for (int n : {100, 200, 400}) {
         auto sim = make(riemann_case("buckley_leverett", 1.0, 0.0, "merge", n));
         auto *cl = dynamic_cast<ConservationLawSimulation *>(sim.get());
@@ -219,22 +236,20 @@ TEST(ParticleSolver, BuckleyLeverettInflectionParticles) {
             ASSERT_LE(now, tv * (1 + 1e-14)) << "t=" << sim->time();
             tv = now;
         }
-        const auto &c = cl->solver().counters();
-        EXPECT_GT(c.inflection_merges[0] + c.inflection_merges[1] + c.inflection_merges[2], 5u);
+        EXPECT_GT(cl->solver().counters().removals, 5u); // particles reached the shock
         const auto e = sim->errors();
         ASSERT_TRUE(std::isfinite(e[0].l1));
-        l1.push_back(e[0].l1);
+        EXPECT_LT(e[0].l1, 1e-12) << n;
     }
-    // The shock is located to O(h): first order at least (measured about 1).
-    for (std::size_t k = 1; k < l1.size(); ++k)
-        EXPECT_GT(std::log2(l1[k - 1] / l1[k]), 0.8) << l1[k - 1] << " " << l1[k];
 }
 
 // Several inflection particles on a periodic domain: f = -u^3/3 (f''' < 0 at u* = 0) and data
-// crossing u* twice per period; the merges around each inflection particle keep the area and
-// the total variation.
+// crossing u* twice per period.  Area and total variation are kept at every event, and merge
+// (which tracks the shocks that meet an inflection particle) and shock particles agree.
 TEST(ParticleSolver, PeriodicInflectionParticles) {
-    auto sim = make(R"toml(
+    std::vector<std::vector<Node>> solutions;
+    for (const char *shocks : {"merge", "shock_particles"}) {
+        auto sim = make(fmt::format(R"toml(
 [equation]
 flux = "-u^3/3"
 [domain]
@@ -245,23 +260,82 @@ periodic = true
 u = "0.5*sin(pi*x) + 0.1"
 [particles]
 count = 100
-)toml");
-    auto *cl = dynamic_cast<ConservationLawSimulation *>(sim.get());
-    ASSERT_NE(cl, nullptr);
-    const Real a0 = cl->solver().chain_area();
-    ASSERT_NEAR(a0, 0.2, 1e-3);
-    Real tv = cl->solver().total_variation();
-    while (sim->time() < 10) {
-        sim->step(10);
-        const Real a = cl->solver().chain_area();
-        const Real now = cl->solver().total_variation();
-        ASSERT_TRUE(std::isfinite(a) && std::isfinite(now));
-        ASSERT_NEAR(a, a0, 1e-13 * std::abs(a0)) << "t=" << sim->time();
-        ASSERT_LE(now, tv * (1 + 1e-14)) << "t=" << sim->time();
-        tv = now;
+[conservation_law]
+shocks = "{}"
+)toml",
+                                    shocks));
+        auto *cl = dynamic_cast<ConservationLawSimulation *>(sim.get());
+        ASSERT_NE(cl, nullptr);
+        const Real a0 = cl->solver().chain_area();
+        ASSERT_NEAR(a0, 0.2, 1e-3);
+        Real tv = cl->solver().total_variation();
+        while (sim->time() < 10) {
+            sim->step(10);
+            const Real a = cl->solver().chain_area();
+            const Real now = cl->solver().total_variation();
+            ASSERT_TRUE(std::isfinite(a) && std::isfinite(now));
+            ASSERT_NEAR(a, a0, 1e-13 * std::abs(a0)) << shocks << " t=" << sim->time();
+            ASSERT_LE(now, tv * (1 + 1e-14)) << shocks << " t=" << sim->time();
+            tv = now;
+        }
+        EXPECT_GT(cl->solver().counters().removals, 50u) << shocks; // absorbed by shocks
+        solutions.push_back(cl->solver().reconstruction());
     }
-    const auto &c = cl->solver().counters();
-    EXPECT_GT(c.inflection_merges[0] + c.inflection_merges[1] + c.inflection_merges[2], 5u);
+    EXPECT_LT(std::abs(variation(solutions[0]) - variation(solutions[1])), 1e-12);
+}
+
+namespace {
+// The value at x of a piecewise solution with nodes increasing in x.
+Real value_at(const particula::flux::Flux &f, const std::vector<Node> &n, Real x) {
+    const auto it = std::upper_bound(n.begin(), n.end(), x,
+                                     [](Real v, const Node &node) { return v < node.x; });
+    if (it == n.begin()) return n.front().u;
+    if (it == n.end()) return n.back().u;
+    const Node &b = *it, &a = *(it - 1);
+    return f.interpolant(x, a.x, a.u, b.x, b.u);
+}
+} // namespace
+
+// A shock particle whose jump falls below round-off turns into an ordinary particle with the
+// mean state, which lies on the solution.  Here a compressive jump of one unit in the last
+// place at x = 0.5 makes a shock particle at t = 0 whose jump vanishes at once: the solution
+// then equals the one of the same data without the jump (smooth until t = 1/(0.4 pi)).
+TEST(ParticleSolver, AShockParticleWhoseJumpVanishesBecomesOrdinary) {
+    std::vector<std::vector<Node>> solutions;
+    for (const bool jump : {false, true}) {
+        std::vector<Real> x, u;
+        const int n = 40;
+        for (int k = 0; k < n; ++k) {
+            x.push_back(Real(k) / n);
+            u.push_back(0.5 + 0.2 * std::sin(2 * M_PI * x.back()));
+            if (jump && k == n / 2) {
+                x.push_back(x.back());
+                u.push_back(u.back());
+                u[u.size() - 2] = std::nextafter(u.back(), 2.0); // the left state, one ulp up
+            }
+        }
+        SolverSettings s;
+        s.flux = particula::flux::Flux::burgers();
+        s.d_max = 4.0 / 3.0 / n;
+        s.shocks = ShockTreatment::shock_particles;
+        ParticleSolver solver(s, x, u);
+        const Real a0 = solver.chain_area();
+        while (solver.time() < 0.5) {
+            solver.advance(0.5);
+            ASSERT_NEAR(solver.chain_area(), a0, 1e-14);
+        }
+        EXPECT_EQ(solver.counters().vanished, jump ? 1u : 0u);
+        EXPECT_EQ(solver.counters().merges, jump ? 1u : 0u); // the only shock particle
+        solutions.push_back(solver.reconstruction());
+    }
+    Real worst = 0;
+    for (int k = 0; k <= 1000; ++k) {
+        const Real x = k / 1000.0;
+        const auto f = particula::flux::Flux::burgers();
+        worst =
+            std::max(worst, std::abs(value_at(f, solutions[0], x) - value_at(f, solutions[1], x)));
+    }
+    EXPECT_LT(worst, 1e-14);
 }
 
 TEST(ParticleSolver, BadInputIsRejected) {

@@ -1,19 +1,22 @@
 // Buckley-Leverett f = u^2/(u^2 + (1-u)^2/2) with u = 1 | 0 (the built-in case): a rarefaction
-// down to the Welge point u_W = sqrt(1/3), where f'(u_W) = f(u_W)/u_W, then a shock to 0.  The
-// tracking treatments are exact there; the shock particle's left state is the tangency point.
+// down to the Welge point u_W = sqrt(1/3), where f'(u_W) = f(u_W)/u_W, then a shock to 0.  Every
+// treatment is exact there; the shock particle's left state is the tangency point.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "particula/core/error.hpp"
+#include "particula/core/quadrature.hpp"
 #include "particula/flux/flux.hpp"
 #include "particula/io/config.hpp"
 #include "particula/methods/conservation_law/factory.hpp"
 #include "particula/methods/conservation_law/simulation.hpp"
 
 using particula::Real;
+using particula::conservation_law::Node;
 
 namespace {
 
@@ -31,8 +34,8 @@ Real total(const particula::Simulation &sim, const std::string &name) {
 
 } // namespace
 
-TEST(NonConvexFlux, TrackingTreatmentsAreExactOnTheBuiltInCase) {
-    for (const std::string shocks : {"envelope", "shock_particles"}) {
+TEST(NonConvexFlux, EveryTreatmentIsExactOnTheBuiltInCase) {
+    for (const std::string shocks : {"merge", "envelope", "shock_particles"}) {
         auto sim = make({"conservation_law.shocks=\"" + shocks + "\""});
         const Real a0 = total(*sim, "mass_balance");
         for (Real t : {0.1, 0.25, 0.5}) {
@@ -87,22 +90,74 @@ TEST(NonConvexFlux, TheEnvelopeRefusesNonMonotoneDataAcrossTheInflection) {
     }
 }
 
-TEST(NonConvexFlux, ShockParticlesRefuseATangencyTheyCannotFollow) {
-    // On the tent the left shock becomes tangent to the states behind it (s = f'(u_l)) and
-    // sheds characteristics of changing value; at this resolution a ghost comes back through
-    // the shock before a particle is absorbed, and the run stops instead of losing area.
+namespace {
+
+// The value at x of a piecewise solution (similarity interpolants between nodes, jumps where
+// two nodes share x; constant beyond the ends).
+Real value_at(const particula::flux::Flux &f, const std::vector<Node> &n, Real x) {
+    if (x <= n.front().x) return n.front().u;
+    if (x >= n.back().x) return n.back().u;
+    const auto it = std::upper_bound(n.begin(), n.end(), x,
+                                     [](Real v, const Node &node) { return v < node.x; });
+    const Node &b = *it, &a = *(it - 1);
+    return f.interpolant(x, a.x, a.u, b.x, b.u);
+}
+
+// L1 distance of two piecewise solutions on [lo, hi]: 8-point Gauss on every interval between
+// the nodes of both, where both are smooth.
+Real distance(const particula::flux::Flux &f, const std::vector<Node> &a,
+              const std::vector<Node> &b, Real lo, Real hi) {
+    std::vector<Real> xs{lo, hi};
+    for (const auto *n : {&a, &b})
+        for (const Node &node : *n)
+            if (node.x > lo && node.x < hi) xs.push_back(node.x);
+    std::sort(xs.begin(), xs.end());
+    Real s = 0;
+    for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
+        if (!(xs[k + 1] > xs[k])) continue;
+        s += particula::integrate_gauss8(xs[k], xs[k + 1], [&](Real x) {
+            return std::abs(value_at(f, a, x) - value_at(f, b, x));
+        });
+    }
+    return s;
+}
+
+// The tent on [0, 6] to t = 1 with `count` particles: the solution, and the shock particles'
+// counters.  The area is checked after every event.
+std::vector<Node> tent(int count, const std::string &shocks, std::size_t &shed) {
     auto sim = make({"initial.kind=\"piecewise_linear\"",
                      "initial.points=[[0.2, 0.0], [0.6, 1.0], [1.0, 0.0]]", "exact.kind=\"none\"",
-                     "conservation_law.shocks=\"shock_particles\"", "particles.count=3200"});
+                     "domain.xmax=6", "conservation_law.shocks=\"" + shocks + "\"",
+                     "particles.count=" + std::to_string(count)});
+    const auto *cl =
+        dynamic_cast<const particula::conservation_law::ConservationLawSimulation *>(sim.get());
     const Real a0 = total(*sim, "mass_balance");
-    bool refused = false;
-    try {
-        while (sim->time() < 0.5) {
-            sim->step(0.5);
-            ASSERT_NEAR(total(*sim, "mass_balance"), a0, 1e-13);
-        }
-    } catch (const particula::InputError &e) {
-        refused = std::string(e.what()).find("shocks = \"merge\"") != std::string::npos;
+    while (sim->time() < 1) {
+        sim->step(1);
+        EXPECT_NEAR(total(*sim, "mass_balance"), a0, 1e-13 * a0) << count << " t=" << sim->time();
     }
-    EXPECT_TRUE(refused);
+    shed = cl->solver().counters().shed;
+    return cl->solver().reconstruction();
+}
+
+} // namespace
+
+TEST(NonConvexFlux, ShockParticlesFollowAShockThatTurnsTangent) {
+    // On the tent the left shock (from the rising side's rarefaction below u* to the top)
+    // becomes tangent to the states behind it, s = f'(u_l), and then runs faster than some
+    // characteristics it absorbed: they come out behind it again (shed).  No exact solution:
+    // the distance to a run with 16 times the count falls at the method's second order.
+    const auto f = particula::flux::Flux::buckley_leverett(0.5);
+    for (const std::string shocks : {"shock_particles", "merge"}) {
+        std::size_t shed = 0, total_shed = 0;
+        const std::vector<Node> ref = tent(2400, shocks, shed);
+        std::vector<Real> d;
+        for (int n : {150, 300, 600}) {
+            d.push_back(distance(f, tent(n, shocks, shed), ref, 0, 6));
+            total_shed += shed;
+        }
+        EXPECT_GT(total_shed, 0u) << shocks;
+        for (std::size_t k = 1; k < d.size(); ++k)
+            EXPECT_GT(std::log2(d[k - 1] / d[k]), 1.7) << shocks << " " << d[k - 1] << " " << d[k];
+    }
 }

@@ -8,7 +8,7 @@
 // (x2 - x1) a(u1, u2).  Time stepping is event driven: every neighbour pair has one event, a
 // collision (f'(u_i) > f'(u_j)) or the moment its gap reaches d_max (f'(u_i) < f'(u_j)); the events
 // sit in a priority queue and only the pairs around an event are rescheduled, so a run costs
-// O(N log N).  Two shock treatments:
+// O(N log N).  Three shock treatments:
 //  - merge (the 2009 paper): colliding particles are replaced by one particle whose value keeps
 //    the area over its two neighbours (eq. 16), marked as a shock particle; before output the
 //    shock is located by conserving the area over [x1, x3] with constant states (Sect. 5).
@@ -25,13 +25,15 @@
 //    a shock particle it meets, and turns ordinary when its jump vanishes (particle_solver_
 //    shock_particles.cpp).  Across an inflection point its states satisfy Oleinik's condition,
 //    tangent on a centred fan behind it (the Welge point of Buckley-Leverett); a shock that
-//    turns tangent with a changing strength stops the run with a message.
+//    runs past characteristics it absorbed sheds them again (particle_solver_tangency.cpp).
 // A flux with one inflection point u* on the data range (Buckley-Leverett; Sect. 6 of the
 // paper) is handled by inflection particles: a particle carrying u* sits between any two
-// neighbours on different sides of u*, so f is convex or concave on every interval.  For merge
-// a collision of an inflection particle is resolved by the special merge of Sect. 6 (Theorem
-// 29), implemented for f'''(u*) < 0, where the inflection particle is the fastest; the other
-// treatments treat it as any particle.  All conserve the total (signed) area to round-off.
+// neighbours on different sides of u*, so f is convex or concave on every interval; implemented
+// for f'''(u*) < 0, where the inflection particle is the fastest.  merge tracks a collision in
+// which an inflection particle or a shock particle takes part (or is next to it) with a shock
+// particle, which keeps the fan behind an Oleinik shock exactly where a merged value with
+// constant states cannot; elsewhere it merges.  All conserve the total (signed) area to
+// round-off.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -76,8 +78,9 @@ struct SolverCounters {
     std::size_t merges = 0;
     std::size_t insertions = 0;
     std::size_t removals = 0;
-    std::size_t out_of_range = 0;                 ///< merged values outside [u2, u3] (Lemma 3)
-    std::size_t inflection_merges[3] = {0, 0, 0}; ///< special merges by case 1, 2, 3 (Sect. 6)
+    std::size_t out_of_range = 0; ///< merged values outside [u2, u3] (Lemma 3)
+    std::size_t shed = 0;         ///< ghosts that came back through their shock (tangency)
+    std::size_t vanished = 0;     ///< shock particles whose jump vanished (ordinary again)
 };
 
 class ParticleSolver {
@@ -166,6 +169,9 @@ private:
     };
     struct ShockParticle {
         Characteristic left, right;
+        /// The ghosts before the current ones, last absorbed last: a ghost that comes back
+        /// through the shock (tangency) hands its place back to the one before it.
+        std::vector<Characteristic> absorbed_left, absorbed_right;
         Real w0 = 0, t0 = 0, rate = 0;
         Real target(Real t) const { return w0 + rate * (t - t0); }
     };
@@ -180,8 +186,13 @@ private:
     Real shock_position(std::size_t i, Real t) const;
     /// +1 where the state left of S at x exceeds the right one (W decreases), else -1.
     Real jump_sign(std::size_t i, Real x, Real t) const;
-    /// A ghost of shock particle i has come back through it (tangency; see the .cpp).
-    bool ghost_emerged(std::size_t i, Real t) const;
+    // Tangency (particle_solver_tangency.cpp): a ghost that comes back through its shock.
+    /// -1 (+1) when the left (right) ghost of shock particle i has come back through it at t,
+    /// 0 otherwise.
+    int emerged_side(std::size_t i, Real t) const;
+    /// The ghost that came back through shock particle i becomes an ordinary particle again,
+    /// and the characteristic absorbed before it the ghost.
+    void shed(std::size_t i);
     Real shock_x(std::size_t i) const; ///< at the current time, cached
     Real pos_at(std::size_t i, Real t) const {
         return is_shock(i) ? shock_position(i, t) : m_X[i] + m_c[i] * t;
@@ -228,18 +239,19 @@ private:
     void schedule_collision(std::size_t i, std::size_t j, Real gap0);
     /// A scheduled collision of i and next(i) has come.
     void collide(std::size_t i);
+    /// merge across an inflection point: the collision of i and next(i) makes or meets a shock
+    /// particle (an inflection particle or a shock particle takes part or is next to them).
+    bool tracked_collision(std::size_t i) const;
     /// The single-valued solution with the shocks located, before clipping to [lo, hi].
     std::vector<Node> located_solution() const;
     /// The ShockFlags of the particles in `order`.
     std::vector<Real> shock_flags(const std::vector<std::size_t> &order) const;
 
-    // Merging (particle_solver_merge.cpp), the special merge at an inflection point
-    // (particle_solver_inflection.cpp) and the merge treatment's shock location
+    // Merging (particle_solver_merge.cpp) and the merge treatment's shock location
     // (particle_solver_reconstruction.cpp).
     void merge(std::size_t i);
     Real solve_merge(Real xp, Real up, bool with_p, Real xm, Real xq, Real uq, bool with_q,
                      Real area, Real ui, Real uj) const;
-    void inflection_merge(std::size_t i); ///< i carries u* and collides with next(i)
     std::vector<Node> merge_reconstruction() const;
 
     // The track treatment (particle_solver_envelope.cpp): the Lax-Oleinik envelope and the
@@ -253,6 +265,8 @@ private:
     void inflow_left();
     void inflow_right();
     void prune_ends();
+    /// Shock particle i, outside the domain, becomes the end particle with state u.
+    void end_shock(std::size_t i, Real u);
 
     // Balance laws (particle_solver_source.cpp): fixed RK4 steps instead of events.
     Real source_step(Real t_stop);
