@@ -6,11 +6,12 @@ set_tests_properties(cli.main_job_sod PROPERTIES ENVIRONMENT PARTICULA_MAIN_CASE
 add_test(NAME cli.plot_paths COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_plot_paths.sh" $<TARGET_FILE:particula>)
 add_test(NAME cli.yt COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_yt.sh" $<TARGET_FILE:particula>)
 add_test(NAME cli.threads COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_threads.sh" $<TARGET_FILE:particula>)
+add_test(NAME cli.verify_exact COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_verify_exact.sh" $<TARGET_FILE:particula>)
 add_test(NAME cli.keys COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_keys.sh" $<TARGET_FILE:particula>)
 add_test(NAME cli.docs_keys COMMAND python3 "${CMAKE_CURRENT_SOURCE_DIR}/test_docs_keys.py"
          $<TARGET_FILE:particula> "${PROJECT_SOURCE_DIR}")
 set_tests_properties(cli.errors cli.main_job cli.main_job_sod cli.plot_paths cli.yt cli.keys
-                     cli.threads cli.docs_keys PROPERTIES LABELS unit TIMEOUT 300)
+                     cli.threads cli.docs_keys cli.verify_exact PROPERTIES LABELS unit TIMEOUT 300)
 # One test per built-in case: its resolved case.toml reproduces the run bit for bit.
 file(GLOB particula_cases CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/cases/*.toml")
 foreach(case_file IN LISTS particula_cases)
