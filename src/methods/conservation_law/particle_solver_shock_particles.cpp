@@ -126,15 +126,16 @@ void ParticleSolver::schedule_shock_pair(std::size_t i) {
     auto gap = [&](Real t) { return pos_at(j, t) + shift - pos_at(i, t); };
     // A shock held at the end of its bracket by a neighbour touches it up to the rounding of
     // the two positions (across the periodic seam they are computed in different frames).
-    auto touching = [&](Real t) {
-        const Real tol =
-            8 * std::numeric_limits<Real>::epsilon() * (1 + std::abs(pos_at(i, t)) + shift);
-        return gap(t) <= tol;
-    };
+    const Real tol = 8 * std::numeric_limits<Real>::epsilon() *
+                     (1 + std::abs(m_settings.lo) + std::abs(m_settings.hi) + shift);
     auto emerged = [&](Real t) { return emerged_side(i, t) != 0 || emerged_side(j, t) != 0; };
-    auto happened = [&](Real t) { return touching(t) || gap(t) >= d_max || emerged(t); };
+    auto happened = [&](Real t) {
+        const Real g = gap(t);
+        return g <= tol || g >= d_max || emerged(t);
+    };
     auto push = [&](Real t) {
-        const EventKind kind = touching(t) || emerged(t) ? EventKind::collision : EventKind::insert;
+        const EventKind kind =
+            gap(t) <= tol || emerged(t) ? EventKind::collision : EventKind::insert;
         m_queue.push({t, kind, i, j, m_version[i], m_version[j]});
     };
     // Double the step from a fraction of the time to cross d_max at the fastest speed.
@@ -147,7 +148,7 @@ void ParticleSolver::schedule_shock_pair(std::size_t i) {
     Real lo = m_t, dt = Real(1e-3) * d_max / speed;
     // A pair that starts at one point and separates (the fan at the back of a shock born at
     // an inflection particle) has no collision now.
-    if (happened(m_t) && (!touching(m_t) || happened(m_t + dt))) return push(m_t);
+    if (happened(m_t) && (gap(m_t) > tol || happened(m_t + dt))) return push(m_t);
     for (int k = 0; k < 80; ++k, dt *= 2) {
         const Real hi = m_t + dt;
         if (!happened(hi)) {
