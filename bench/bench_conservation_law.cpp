@@ -1,5 +1,6 @@
-// Whole-run benchmark of the scalar conservation-law methods on burgers_sine (to t = 2) and
-// quartic (to t = 10): the particle method with its three shock treatments (merge, envelope,
+// Whole-run benchmark of the scalar conservation-law methods on burgers_sine (to t = 2),
+// quartic (to t = 10) and buckley_leverett (u = 1 | 0 across the inflection point, to t = 0.5):
+// the particle method with its three shock treatments (merge, envelope,
 // shock_particles) against the finite-volume reference, N = 125 ... 1e6 (finite volumes to 16000
 // cells, shock particles to 32000).  Each run is one iteration; the counters give the L1 error at
 // the final time (computed outside the timed region; not computed above 2^15 particles, where the
@@ -14,6 +15,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -32,7 +34,7 @@ struct Setup {
     const char *name;
     Real t_end;
 };
-const Setup cases[] = {{"burgers_sine", 2.0}, {"quartic", 10.0}};
+const Setup cases[] = {{"burgers_sine", 2.0}, {"quartic", 10.0}, {"buckley_leverett", 0.5}};
 const char *methods[] = {"particles_merge", "particles_envelope", "particles_shock_particles",
                          "finite_volume"};
 const char *shock_keys[] = {"merge", "envelope", "shock_particles"};
@@ -80,7 +82,7 @@ void run(benchmark::State &state) {
 } // namespace
 
 int main(int argc, char **argv) {
-    for (long ci = 0; ci < 2; ++ci)
+    for (long ci = 0; ci < long(std::size(cases)); ++ci)
         for (long m = 0; m < 4; ++m)
             // The finite-volume cost grows like N^2 (CFL): stop it at 16000 cells; a shock
             // particle's events cost several times a merge's: stop them at 32000.
