@@ -6,10 +6,6 @@
 #include <cmath>
 #include <limits>
 
-#include <fmt/format.h>
-
-#include "particula/core/error.hpp"
-
 namespace particula::conservation_law {
 
 namespace {
