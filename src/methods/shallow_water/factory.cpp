@@ -10,6 +10,7 @@
 
 #include "particula/exact/shallow_water.hpp"
 #include "particula/methods/shallow_water/conservative_simulation.hpp"
+#include "particula/methods/shallow_water/factory_2d.hpp"
 #include "particula/methods/shallow_water/keys.hpp"
 #include "particula/methods/shallow_water/simulation.hpp"
 #include "particula/methods/shallow_water/solver.hpp"
@@ -245,6 +246,10 @@ std::unique_ptr<Simulation> make_shallow_water(io::Config &cfg) {
     Options o;
     o.gravity = r.real("physics.gravity");
     const Scheme scheme = r.choice("shallow_water.scheme", scheme_names());
+    const bool plane = r.integer("domain.dimension") == 2;
+    if (plane && scheme == Scheme::mls)
+        cfg.fail("shallow_water.scheme", "2D runs (domain.dimension = 2) use the conservative "
+                                         "scheme");
     InitialData d;
     d.kind = r.choice("initial.kind");
     o.lo = r.real("domain.lo");
@@ -252,6 +257,8 @@ std::unique_ptr<Simulation> make_shallow_water(io::Config &cfg) {
     if (!(o.hi > o.lo)) cfg.fail("domain.hi", fmt::format("must exceed domain.lo = {}", o.lo));
     o.boundary = r.choice("domain.boundary", boundary_names());
     const auto count = std::size_t(r.integer("particles.count"));
+    if (plane)
+        return make_shallow_water_2d(cfg, r, {o.gravity, o.lo, o.hi, o.boundary, count, d.kind});
     read_initial(cfg, r, d, o, count, scheme == Scheme::mls);
     return scheme == Scheme::mls ? make_mls(cfg, r, o, d, count)
                                  : make_conservative(cfg, r, o, d, count);

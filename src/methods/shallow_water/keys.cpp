@@ -66,13 +66,16 @@ std::vector<Key> initial_keys() {
     return {
         Key::expression("bathymetry", {"x"}, "0")
             .doc("bed b(x); with initial.kind = expression optional (a flat bed without it)")
+            .used_when("domain.dimension", {"1"})
             .used_when("initial.kind", {"expression", "lake_at_rest"}),
         Key::expression("initial.depth", {"x"}, std::nullopt)
             .doc("depth h0(x) (simple_wave: periodic); particles where it is positive")
+            .used_when("domain.dimension", {"1"})
             .used_when("initial.kind", {"expression", "simple_wave"})
             .example_value(std::string("1 + 0.2*exp(-100*(x - 0.5)^2)")),
         Key::expression("initial.velocity", {"x"}, "0")
             .doc("velocity u0(x)")
+            .used_when("domain.dimension", {"1"})
             .used_when("initial.kind", {"expression"}),
         Key::real("initial.surface", 1.0)
             .doc("surface level of the lake: h = surface - b, u = 0")
@@ -185,6 +188,11 @@ std::vector<Key> stepping_keys() {
             .used_when("shallow_water.scheme", {"mls"}),
         Key::real("time.cfl", dc.cfl, Bounds{0, 1, true, false})
             .doc("dt = cfl min segment / (c + compression speed)")
+            .used_when("domain.dimension", {"1"})
+            .used_when("shallow_water.scheme", {"conservative"}),
+        Key::real("time.cfl", Options2D{}.cfl, Bounds{0, 1, true, false})
+            .doc("2D: dt = cfl min smoothing length / signal speed")
+            .used_when("domain.dimension", {"2"})
             .used_when("shallow_water.scheme", {"conservative"}),
         Key::real("time.dt", std::nullopt, Bounds::positive())
             .optional_key("the CFL step")
@@ -192,10 +200,12 @@ std::vector<Key> stepping_keys() {
             .doc("a fixed step instead of the CFL step"),
         Key::choice("conservative.limiter", limiter_names(), dc.limiter)
             .doc("slope limiter of the surface and velocity reconstruction (none: first order)")
+            .used_when("domain.dimension", {"1"})
             .used_when("shallow_water.scheme", {"conservative"}),
         Key::real("conservative.split_front", dc.split_front, Bounds::non_negative())
             .doc("split the particle at a wet/dry front when it is longer than this many times "
                  "its neighbour (0: off; else > 1)")
+            .used_when("domain.dimension", {"1"})
             .used_when("shallow_water.scheme", {"conservative"}),
     };
     std::vector<Key> keys{
@@ -233,6 +243,8 @@ const io::KeyTable &keys() {
             Key::choice("shallow_water.scheme", scheme_names(), Scheme::conservative)
                 .doc("mls (the lecture's MLS derivatives) or conservative (volumes and pair "
                      "forces)"),
+            Key::integer("domain.dimension", 1, Bounds::between(1, 2))
+                .doc("1 (a line) or 2 (a plane: the conservative scheme only)"),
             Key::choice("initial.kind",
                         {"expression", "lake_at_rest", "dam_break", "simple_wave", "thacker"},
                         "expression")
@@ -242,21 +254,22 @@ const io::KeyTable &keys() {
                 .doc("left end"),
             Key::real("domain.hi", std::nullopt)
                 .default_by(by_kind("thacker", 2.0, d.hi), "2 for thacker, else 1")
-                .doc("right end, > domain.lo"),
+                .doc("right end, > domain.lo (2D: the x range)"),
             Key::choice("domain.boundary", boundary_names(), std::nullopt)
                 .default_by(
                     [](const KeyValues &v) -> std::optional<KeyValue> {
                         const std::string kind = v.string("initial.kind");
-                        return std::string(kind == "simple_wave" ? "periodic"
-                                           : kind == "thacker"   ? "open"
-                                                                 : "wall");
+                        const bool plane = v.integer("domain.dimension") == 2;
+                        return std::string(kind == "simple_wave"         ? "periodic"
+                                           : kind == "thacker" && !plane ? "open"
+                                                                         : "wall");
                     },
-                    "periodic for simple_wave, open for thacker, else wall")
+                    "periodic for simple_wave, open for thacker in 1D, else wall")
                 .doc("periodic, reflecting walls, or open (particles that leave are removed)"),
             Key::integer("particles.count", 200, Bounds::between(8, 1e8))
                 .doc("particles over the wet region"),
         };
-        for (auto *part : {initial_keys, mls_keys, stepping_keys})
+        for (auto *part : {initial_keys, mls_keys, stepping_keys, keys_2d})
             for (auto &k : part()) all.push_back(std::move(k));
         return all;
     }());

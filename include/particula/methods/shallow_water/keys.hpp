@@ -3,11 +3,16 @@
 #include "particula/integrators/runge_kutta.hpp"
 #include "particula/io/keys.hpp"
 #include "particula/methods/shallow_water/conservative.hpp"
+#include "particula/methods/shallow_water/conservative_2d.hpp"
 #include "particula/methods/shallow_water/solver.hpp"
 
 namespace particula::shallow_water {
 
 const io::KeyTable &keys();
+/// The keys of 2D runs only (domain.dimension = 2), part of keys().
+std::vector<io::Key> keys_2d();
+/// conservative.dam (2D dam breaks): "line", "circle".
+const std::vector<std::string> &dam_names();
 const io::EnumNames<Boundary> &boundary_names();
 const io::EnumNames<NeighbourMode> &neighbour_names();
 /// shallow_water.scheme: "mls", "conservative".

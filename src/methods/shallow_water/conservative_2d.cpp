@@ -1,0 +1,293 @@
+// The 2D conservative shallow-water particles: smoothing lengths, kernel-sum depths, pair forces
+// with mirror particles at walls, and the leapfrog step (see conservative_2d.hpp).
+#include "particula/methods/shallow_water/conservative_2d.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <span>
+#include <string>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "particula/core/error.hpp"
+#include "particula/core/threads.hpp"
+#include "particula/kernels/kernels.hpp"
+
+namespace particula::shallow_water {
+
+namespace {
+
+using Kernel = kernels::WendlandC2<2>;
+constexpr Real support = Kernel::support;
+// A thread gets at least this many particles (about a millisecond of pair work).
+constexpr std::size_t parallel_threshold = 1000;
+
+Box<2> make_box(const Options2D &o) {
+    return Box<2>(o.lo, o.hi,
+                  {o.boundary[0] == Boundary::periodic, o.boundary[1] == Boundary::periodic});
+}
+
+} // namespace
+
+ConservativeSolver2D::ConservativeSolver2D(Options2D options, std::vector<Vec2> x,
+                                           const std::vector<Real> &h0, std::vector<Vec2> v,
+                                           Bed bed)
+    : m_opt(options), m_box(make_box(options)), m_bed(std::move(bed)), m_x(std::move(x)),
+      m_v(std::move(v)) {
+    const std::size_t n = m_x.size();
+    if (n < 4) throw InputError("the 2D shallow-water scheme needs at least 4 wet particles");
+    if (h0.size() != n || m_v.size() != n)
+        throw InputError("positions, depths and velocities must have the same length");
+    for (int a = 0; a < 2; ++a)
+        if (m_opt.boundary[std::size_t(a)] == Boundary::open)
+            throw InputError("2D shallow water: domain.boundary must be wall or periodic");
+    if (!(m_opt.spacing > 0)) throw InputError("2D shallow water: the spacing must be positive");
+    for (std::size_t i = 0; i < n; ++i)
+        if (!(h0[i] > 0) || !std::isfinite(h0[i]))
+            throw InputError(
+                fmt::format("particle {}: initial depth {} must be positive", i, h0[i]));
+    m_lmax = m_opt.eta * m_opt.spacing;
+    m_lcap = 4 * m_lmax;
+    m_l.assign(n, m_lmax);
+    m_V.assign(n, 1);
+    m_id.resize(n);
+    for (std::size_t i = 0; i < n; ++i) m_id[i] = ParticleId(i + 1);
+    m_b.resize(n);
+    wrap_and_reflect();
+    smoothing_and_depth();
+    for (std::size_t i = 0; i < n; ++i) m_V[i] = m_a[i] * h0[i];
+    smoothing_and_depth();
+    accelerations_now();
+    check();
+}
+
+void ConservativeSolver2D::add_ghosts() {
+    const std::size_t n = m_x.size();
+    m_ex.assign(m_x.begin(), m_x.end());
+    m_ev.assign(m_v.begin(), m_v.end());
+    m_src.resize(n);
+    for (std::size_t i = 0; i < n; ++i) m_src[i] = i;
+    const Real reach = 1.5 * support * m_lmax;
+    for (std::size_t i = 0; i < n; ++i) {
+        // Per axis the mirror positions within reach of a wall (none, lo side, hi side).
+        std::array<std::array<Real, 3>, 2> pos{};
+        std::array<int, 2> count{1, 1};
+        for (int a = 0; a < 2; ++a) {
+            const auto ua = std::size_t(a);
+            pos[ua][0] = m_x[i][a];
+            if (m_opt.boundary[ua] != Boundary::wall) continue;
+            if (m_x[i][a] - m_opt.lo[a] < reach)
+                pos[ua][std::size_t(count[ua]++)] = 2 * m_opt.lo[a] - m_x[i][a];
+            if (m_opt.hi[a] - m_x[i][a] < reach)
+                pos[ua][std::size_t(count[ua]++)] = 2 * m_opt.hi[a] - m_x[i][a];
+        }
+        for (int p = 0; p < count[0]; ++p)
+            for (int q = 0; q < count[1]; ++q) {
+                if (p == 0 && q == 0) continue;
+                m_ex.push_back({pos[0][std::size_t(p)], pos[1][std::size_t(q)]});
+                Vec2 w = m_v[i];
+                if (p > 0) w[0] = -w[0];
+                if (q > 0) w[1] = -w[1];
+                m_ev.push_back(w);
+                m_src.push_back(i);
+            }
+    }
+}
+
+Real ConservativeSolver2D::solve_smoothing(std::size_t i, std::vector<Real> &r2) const {
+    // l^2 n(l) = sigma sum_k f(r_k / l) = eta^2: increasing in l, solved by Newton kept inside
+    // a bracket (bisection when a step leaves it).
+    const Real target = m_opt.eta * m_opt.eta / Kernel::sigma();
+    Real l = m_l[i], lo = 0, hi = std::numeric_limits<Real>::infinity();
+    Real radius = 0;
+    for (int it = 0; it < 100; ++it) {
+        if (support * l > radius) {
+            radius = 1.3 * support * l;
+            r2.clear();
+            m_cells.for_each_neighbour(
+                m_x[i], radius, [&](std::size_t, const Vec2 &, Real d2) { r2.push_back(d2); });
+        }
+        Real s = 0, ds = 0;
+        for (const Real d2 : r2) {
+            const Real q = std::sqrt(d2) / l;
+            s += Kernel::f(q);
+            ds -= q * Kernel::df(q) / l;
+        }
+        const Real g = s - target;
+        if (g < 0)
+            lo = l;
+        else
+            hi = l;
+        if (l >= m_lcap && g < 0) return m_lcap;
+        Real next = ds > 0 ? l - g / ds : 1.5 * l;
+        if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : 1.5 * l;
+        next = std::min(next, m_lcap);
+        const bool done = std::abs(next - l) <= 1e-14 * l;
+        l = next;
+        if (done) return l;
+    }
+    throw RunError(fmt::format("2D shallow water: the smoothing length of particle {} did not "
+                               "converge at t = {}",
+                               m_id[i], m_t));
+}
+
+void ConservativeSolver2D::smoothing_and_depth() {
+    const std::size_t n = m_x.size();
+    add_ghosts();
+    m_cells.build(std::span<const Vec2>(m_ex), m_box, support * m_lmax);
+    m_a.resize(n);
+    m_h.resize(n);
+    const int threads = loop_threads(n, parallel_threshold);
+    std::exception_ptr error;
+#pragma omp parallel num_threads(threads)
+    {
+        std::vector<Real> r2;
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t ii = 0; ii < std::ptrdiff_t(n); ++ii) {
+            const auto i = std::size_t(ii);
+            try {
+                m_l[i] = solve_smoothing(i, r2);
+            } catch (...) {
+#pragma omp critical
+                error = std::current_exception();
+            }
+            m_a[i] = m_l[i] * m_l[i] / (m_opt.eta * m_opt.eta);
+        }
+    }
+    if (error) std::rethrow_exception(error);
+    m_lmax = *std::max_element(m_l.begin(), m_l.end());
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < std::ptrdiff_t(n); ++ii) {
+        const auto i = std::size_t(ii);
+        const Real l = m_l[i];
+        Real h = 0;
+        m_cells.for_each_neighbour(m_x[i], support * l, [&](std::size_t j, const Vec2 &, Real d2) {
+            h += m_V[m_src[j]] * Kernel::w(std::sqrt(d2), l);
+        });
+        m_h[i] = h;
+    }
+}
+
+void ConservativeSolver2D::accelerations_now() {
+    const std::size_t n = m_x.size();
+    const Real g = m_opt.gravity;
+    m_acc.assign(n, {0, 0});
+    m_fwall.assign(n, {0, 0});
+    m_fbed.assign(n, {0, 0});
+    m_vsig.assign(n, 0);
+    const int threads = loop_threads(n, parallel_threshold);
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < std::ptrdiff_t(n); ++ii) {
+        const auto i = std::size_t(ii);
+        const Real li = m_l[i], hi = m_h[i], ci = std::sqrt(g * hi), bi = m_b[i];
+        Vec2 inner{0, 0}, wall{0, 0}, bedf{0, 0};
+        Real vsig = 2 * ci;
+        m_cells.for_each_neighbour(
+            m_x[i], support * m_lmax, [&](std::size_t j, const Vec2 &dx, Real d2) {
+                if (j == i || d2 <= 0) return;
+                const std::size_t s = m_src[j];
+                const Real r = std::sqrt(d2), lj = m_l[s];
+                const Vec2 G = (Kernel::grad_factor(r, li) + Kernel::grad_factor(r, lj)) * dx;
+                const Real hj = m_h[s], cj = std::sqrt(g * hj);
+                const Real vdx = dot(m_v[i] - m_ev[j], dx);
+                Real pair = 0.5 * g * m_V[s];
+                if (vdx < 0) {
+                    const Real lb = 0.5 * (li + lj);
+                    const Real mu = lb * vdx / (d2 + 0.01 * lb * lb);
+                    const Real cb = 0.5 * (ci + cj);
+                    pair += 0.5 * m_V[s] * (-m_opt.alpha * cb * mu + m_opt.beta * mu * mu) /
+                            (0.5 * (hi + hj));
+                    vsig = std::max(vsig, ci + cj - 3 * vdx / r);
+                } else {
+                    vsig = std::max(vsig, ci + cj);
+                }
+                (j < n ? inner : wall) -= pair * G;
+                bedf -= (0.5 * g * m_a[s] * (m_b[s] - bi)) * G;
+            });
+        m_acc[i] = inner + wall + bedf;
+        m_fwall[i] = m_V[i] * wall;
+        m_fbed[i] = m_V[i] * bedf;
+        m_vsig[i] = vsig;
+    }
+    m_wall_force = {0, 0};
+    m_bed_force = {0, 0};
+    for (std::size_t i = 0; i < n; ++i) {
+        m_wall_force += m_fwall[i];
+        m_bed_force += m_fbed[i];
+    }
+}
+
+void ConservativeSolver2D::wrap_and_reflect() {
+    for (std::size_t i = 0; i < m_x.size(); ++i) {
+        for (int a = 0; a < 2; ++a) {
+            if (m_opt.boundary[std::size_t(a)] != Boundary::wall) continue;
+            Real &xa = m_x[i][a];
+            if (xa < m_opt.lo[a] || xa > m_opt.hi[a]) {
+                // A particle that crossed a wall is reflected; the wall takes the momentum.
+                xa = xa < m_opt.lo[a] ? 2 * m_opt.lo[a] - xa : 2 * m_opt.hi[a] - xa;
+                m_wall_impulse[a] -= 2 * m_V[i] * m_v[i][a];
+                m_v[i][a] = -m_v[i][a];
+            }
+        }
+        m_x[i] = m_box.wrap(m_x[i]);
+        m_b[i] = bed(m_x[i]);
+    }
+}
+
+Real ConservativeSolver2D::step(Real t_stop) {
+    const std::size_t n = m_x.size();
+    Real dt = m_opt.dt;
+    if (!(dt > 0)) {
+        dt = std::numeric_limits<Real>::infinity();
+        for (std::size_t i = 0; i < n; ++i) dt = std::min(dt, m_opt.cfl * m_l[i] / m_vsig[i]);
+    }
+    const bool last = dt >= t_stop - m_t;
+    if (last) dt = t_stop - m_t;
+    if (!(dt > 0)) return 0;
+    const Real half = 0.5 * dt;
+    for (std::size_t i = 0; i < n; ++i) m_v[i] += half * m_acc[i];
+    m_wall_impulse += half * m_wall_force;
+    m_bed_impulse += half * m_bed_force;
+    for (std::size_t i = 0; i < n; ++i) m_x[i] += dt * m_v[i];
+    wrap_and_reflect();
+    smoothing_and_depth();
+    accelerations_now();
+    for (std::size_t i = 0; i < n; ++i) m_v[i] += half * m_acc[i];
+    m_wall_impulse += half * m_wall_force;
+    m_bed_impulse += half * m_bed_force;
+    m_t = last ? t_stop : m_t + dt;
+    ++m_steps;
+    check();
+    return dt;
+}
+
+void ConservativeSolver2D::check() const {
+    for (std::size_t i = 0; i < m_x.size(); ++i)
+        if (!std::isfinite(m_x[i][0]) || !std::isfinite(m_x[i][1]) || !std::isfinite(m_v[i][0]) ||
+            !std::isfinite(m_v[i][1]) || !std::isfinite(m_h[i]))
+            throw RunError(fmt::format("2D shallow water: particle {} has a non-finite state at "
+                                       "t = {} (x = ({}, {}), v = ({}, {}), h = {})",
+                                       m_id[i], m_t, m_x[i][0], m_x[i][1], m_v[i][0], m_v[i][1],
+                                       m_h[i]));
+}
+
+Totals2D ConservativeSolver2D::totals() const {
+    Totals2D t;
+    const Real g = m_opt.gravity;
+    for (std::size_t i = 0; i < m_x.size(); ++i) {
+        t.mass += m_V[i];
+        t.momentum += m_V[i] * m_v[i];
+        t.energy += m_V[i] * (0.5 * norm2(m_v[i]) + 0.5 * g * m_h[i] + g * m_b[i]);
+    }
+    return t;
+}
+
+Real ConservativeSolver2D::depth_integral() const {
+    Real s = 0;
+    for (std::size_t i = 0; i < m_x.size(); ++i) s += m_h[i] * m_a[i];
+    return s;
+}
+
+} // namespace particula::shallow_water
