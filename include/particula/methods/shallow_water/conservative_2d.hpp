@@ -51,11 +51,11 @@ struct Options2D {
     Vec2 lo{0, 0}, hi{1, 1};
     /// Per axis: wall (mirror particles) or periodic.
     std::array<Boundary, 2> boundary{Boundary::wall, Boundary::wall};
-    Real eta = 1.3;   ///< smoothing length over sqrt(area), l = eta sqrt(a)
+    Real eta = 1.6;   ///< smoothing length over sqrt(area), l = eta sqrt(a)
     Real cfl = 0.3;   ///< dt = cfl min l / v_sig
     Real dt = 0;      ///< > 0: a fixed step
-    Real alpha = 1;   ///< linear artificial viscosity (Monaghan 1992)
-    Real beta = 2;    ///< quadratic artificial viscosity
+    Real alpha = 0.5; ///< linear artificial viscosity (Monaghan 1992)
+    Real beta = 1;    ///< quadratic artificial viscosity
     Real spacing = 0; ///< the initial lattice spacing (> 0); l is capped at 4 eta spacing
 };
 
