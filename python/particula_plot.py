@@ -291,6 +291,10 @@ def plot_snapshot(run_dir, index, requested, title, limits=None):
             return None
         fig, ax = plt.subplots(figsize=(6.5, 5.5))
         vmin, vmax = (limits or {}).get(field, (None, None))  # one scale for every frame
+        if "rho" not in particles and all(k in particles for k in ("depth", "m", "h")):
+            # 2D shallow water: the depth is the kernel sum of the volumes m, so m / depth is
+            # the particle's area, as m / rho is in SPH.
+            particles = dict(particles, rho=particles["depth"])
         if all(k in particles for k in ("m", "rho", "h")):
             image = sph_map(particles, field, dim, lo, box, read_scheme(h5_path))
             sc = ax.imshow(image, origin="lower", cmap="viridis", vmin=vmin, vmax=vmax,
