@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The resolved case.toml of a run reproduces it: re-running it gives the same case.toml, the same
 # diagnostics (apart from the wall-clock column) and the same CSV snapshots, bit for bit, for
-# every built-in case. The slow SPH cases run to a shorter end time.
+# every built-in case. The slow SPH and 2D shallow-water cases run to a shorter end time.
 set -u
 particula=$1
 shift
@@ -9,7 +9,8 @@ cases=("$@") # the cases to check (default: every built-in case)
 source "$(dirname "$0")/check.sh"
 
 declare -A short_end=([gresho_2d]=0.05 [kelvin_helmholtz_2d]=0.05 [noh_2d]=0.03 [sedov_2d]=0.005
-  [sedov_3d]=0.002 [sod_3d]=0.01)
+  [sedov_3d]=0.002 [sod_3d]=0.01 [dam_break_2d_channel]=5 [dam_break_radial]=0.02
+  [thacker_2d]=0.3)
 
 same_run() { # case, extra args...
   local c=$1
