@@ -372,6 +372,11 @@ def plot_snapshot(run_dir, index, requested, title, limits=None):
     if dim == 1 and not requested and "depth" in particles and "b" in particles:
         fig = water_figure(particles, exact)
     else:
+        if "rho" not in particles and all(k in particles for k in ("depth", "m", "h")):
+            # 2D shallow water: the depth is the kernel sum of the volumes m, so m / depth is
+            # the particle's area, as m / rho is in SPH; the map shows the depth.
+            particles = dict(particles, rho=particles["depth"])
+            requested = requested or ["depth"]
         fig = snapshot_figure(particles, curves, dim, lo, box, requested, scheme, limits)
     if fig is None:
         print(f"particula_plot: no field to plot in snapshot {index}", file=sys.stderr)
