@@ -49,6 +49,13 @@ Settings read_settings(io::KeyReader &in, kernels::KernelKind &kernel) {
     s.cfl = in.real("sph.cfl");
     s.force_factor = in.real("sph.force_factor");
     s.dt_max = in.real("sph.dt_max");
+    s.time_steps = in.choice("sph.time_steps", time_steps_names());
+    s.time_bins = int(in.integer("sph.time_bins"));
+    s.limiter = int(in.integer("sph.limiter"));
+    if (s.limiter == 1 || (s.limiter & (s.limiter - 1)) != 0)
+        in.fail("sph.limiter", fmt::format("give 0 (no limiter) or a power of two of at least 2, "
+                                           "not {}",
+                                           s.limiter));
     s.sort_every = int(in.integer("sph.sort_every"));
     s.verlet_skin = in.real("sph.verlet_skin");
     return s;

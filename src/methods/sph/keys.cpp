@@ -52,6 +52,12 @@ const io::EnumNames<bool> &conductivity_switch_names() {
     return names;
 }
 
+const io::EnumNames<TimeSteps> &time_steps_names() {
+    static const io::EnumNames<TimeSteps> names{{TimeSteps::global, "global"},
+                                                {TimeSteps::individual, "individual"}};
+    return names;
+}
+
 const io::EnumNames<Boundary> &boundary_names() {
     static const io::EnumNames<Boundary> names{
         {Boundary::periodic, "periodic"}, {Boundary::wall, "walls"}, {Boundary::open, "open"}};
@@ -177,6 +183,16 @@ std::vector<Key> settings_keys() {
         Key::real("sph.force_factor", d.force_factor, Bounds::between(0.01, 1))
             .doc("C_force of dt < C_force sqrt(h/|a|)"),
         Key::real("sph.dt_max", d.dt_max, Bounds::positive()).doc("largest step"),
+        Key::choice("sph.time_steps", time_steps_names(), d.time_steps)
+            .doc("one global step, or individual steps on power-of-two bins (hierarchical)")
+            .used_when("sph.density", {"summation"}),
+        Key::integer("sph.time_bins", d.time_bins, Bounds::between(1, 48))
+            .doc("individual steps: bins of block / 2^b, b = 0 .. time_bins - 1")
+            .used_when("sph.time_steps", {"individual"}),
+        Key::integer("sph.limiter", d.limiter, Bounds::between(0, 1 << 20))
+            .doc("individual steps: largest ratio of neighbours' steps, a power of two (0: "
+                 "no limiter)")
+            .used_when("sph.time_steps", {"individual"}),
         Key::integer("sph.sort_every", d.sort_every, Bounds::between(0, 1000000))
             .doc("re-sort particles by cell every this many steps (0: never)"),
         Key::real("sph.verlet_skin", d.verlet_skin, Bounds::between(0, 1))

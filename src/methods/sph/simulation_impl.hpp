@@ -86,6 +86,10 @@ public:
         t.emplace_back("energy", ek + eu);
         t.emplace_back("kinetic_energy", ek);
         t.emplace_back("thermal_energy", eu);
+        // Individual steps: the particles on each time-step bin (step = block / 2^k).
+        const auto bins = m_solver.bin_counts();
+        for (std::size_t k = 0; k < bins.size(); ++k)
+            t.emplace_back(fmt::format("time_bin_{}", k), Real(bins[k]));
         return t;
     }
 

@@ -16,6 +16,7 @@ const io::EnumNames<ViscositySwitch> &viscosity_switch_names();
 /// sph.conductivity.switch: "none" (false), "price_2008" (true).
 const io::EnumNames<bool> &conductivity_switch_names();
 /// domain.boundary: "periodic", "walls", "open".
+const io::EnumNames<TimeSteps> &time_steps_names();
 const io::EnumNames<Boundary> &boundary_names();
 const io::EnumNames<Lattice> &lattice_names();
 const io::EnumNames<Contrast> &contrast_names();

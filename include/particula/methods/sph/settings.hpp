@@ -32,6 +32,9 @@ enum class Eos { ideal, isothermal };
 /// Time-dependent viscosity switch: none (alpha fixed), Morris & Monaghan (1997), or the
 /// simplified Cullen & Dehnen (2010) switch of Price et al. (2018).
 enum class ViscositySwitch { none, morris_monaghan, cullen_dehnen };
+/// Time steps: one global step (the smallest criterion of any particle), or individual steps
+/// on power-of-two bins of a block (Gadget's and SWIFT's hierarchical scheme).
+enum class TimeSteps { global, individual };
 /// Per-axis boundary: periodic wrap, reflecting wall (mirror particles), or open.
 enum class Boundary { periodic, wall, open };
 
@@ -66,6 +69,12 @@ struct Settings {
     Real cfl = 0.3;
     Real force_factor = 0.25;
     Real dt_max = 1e30;
+    TimeSteps time_steps = TimeSteps::global;
+    /// Individual steps: bins 0 .. time_bins - 1, bin b stepping block / 2^b.
+    int time_bins = 16;
+    /// Individual steps: no particle's step more than this factor (a power of two) above a
+    /// neighbour's (Saitoh & Makino 2009); 0 turns the limiter off.
+    int limiter = 4;
     /// Re-sort particles by cell every this many steps (memory locality); 0 never.
     int sort_every = 16;
     /// Skin of the density loop's Verlet lists, in kernel supports at the median h; 0 queries

@@ -46,6 +46,7 @@ struct StepStats {
     std::size_t force_pairs = 0;
     std::size_t h_iterations = 0;
     std::size_t force_queries = 0; ///< particles whose force loop needed a new cell-list query
+    std::size_t active = 0;        ///< particles whose density and forces were computed
     int ghost_passes = 0;
     bool lists_rebuilt = false; ///< the Verlet lists were built in this step
     bool lists_reused = false;  ///< the density loop walked Verlet lists built earlier

@@ -33,8 +33,10 @@ public:
 
     /// Solves every real particle's h (capped at search_h) and density, or with a given h (mode
     /// other than adaptive) sums once; the Verlet lists are sized by the median h, h_cell.
-    /// Throws RunError when an h does not converge (naming the step and time).
-    void run(DensityMode mode, Real search_h, Real h_cell, StepStats &stats, long step, Real time) {
+    /// Unless all_active, only the particles marked in the column `active` (the others keep
+    /// their values).  Throws RunError when an h does not converge (naming the step and time).
+    void run(DensityMode mode, Real search_h, Real h_cell, StepStats &stats, long step, Real time,
+             bool all_active = true) {
         m_mode = mode;
         const std::size_t total = m_p.x.size();
         m_p.rho.resize(total);
@@ -44,7 +46,8 @@ public:
         m_p.h.resize(total);
         if (mode == DensityMode::continuity) m_p.drho.resize(m_n);
         m_cache.prepare(m_n);
-        const bool usable = total == m_n && m_set.verlet_skin > 0;
+        // The lists are built for every particle at once, so only in a step where all are.
+        const bool usable = total == m_n && m_set.verlet_skin > 0 && all_active;
         m_plan =
             m_cache.plan_verlet(std::span<const Vec<D>>(m_p.x.data(), m_n), m_box, usable,
                                 m_set.verlet_skin * K::support * h_cell, light_loop_threads(m_n));
@@ -52,13 +55,15 @@ public:
         stats.lists_reused = stats.lists_reused || m_plan.reuse;
         m_search_h = search_h;
         m_cache.build_walk(m_n);
+        if (!all_active) m_cache.restrict_walk(m_p.active);
+        const std::size_t count = m_cache.walk_size();
         std::size_t pairs = 0, iterations = 0;
         bool failed = false;
         std::size_t failed_at = 0;
         const std::uint32_t *walk = m_cache.walk();
-        const int chunk = NeighbourCache<D, S>::pair_chunk(m_n);
-        const auto n = static_cast<std::ptrdiff_t>(m_n);
-#pragma omp parallel reduction(+ : pairs, iterations) num_threads(pair_loop_threads <D>(m_n))
+        const int chunk = NeighbourCache<D, S>::pair_chunk(count);
+        const auto n = static_cast<std::ptrdiff_t>(count);
+#pragma omp parallel reduction(+ : pairs, iterations) num_threads(pair_loop_threads <D>(count))
         {
             const auto thread = std::size_t(omp_get_thread_num());
             m_cache.begin_thread(thread, m_plan.rebuild);

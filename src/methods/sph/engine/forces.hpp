@@ -47,8 +47,9 @@ public:
               std::vector<PairData<D>> &pair, std::size_t n)
         : m_set(set), m_p(p), m_cache(cache), m_pair(pair), m_n(n), m_image(box), m_box(box) {}
 
-    /// Forces on the n real particles from every particle and mirror particle; h_median sizes
-    /// the main grid's reach.  Returns the smallest time-step criterion.
+    /// Forces on the real particles of the density loop's walk (all, or the active ones) from
+    /// every particle and mirror particle; h_median sizes the main grid's reach.  Returns the
+    /// smallest time-step criterion of those.
     Real run(Real h_median, StepStats &stats) {
         fill_pair_data();
         m_p.a.resize(m_n);
@@ -66,10 +67,11 @@ public:
         std::size_t pairs = 0, queries = 0;
         Real dt_min = std::numeric_limits<Real>::infinity();
         const double t_force = omp_get_wtime();
-        const auto n = static_cast<std::ptrdiff_t>(m_n);
+        const std::size_t count = m_cache.walk_size();
+        const auto n = static_cast<std::ptrdiff_t>(count);
         const std::uint32_t *walk = m_cache.walk();
-        const int chunk = NeighbourCache<D, S>::pair_chunk(m_n);
-#pragma omp parallel reduction(+ : pairs, queries) reduction(min : dt_min) num_threads(pair_loop_threads<D>(m_n))
+        const int chunk = NeighbourCache<D, S>::pair_chunk(count);
+#pragma omp parallel reduction(+ : pairs, queries) reduction(min : dt_min) num_threads(pair_loop_threads<D>(count))
         {
             auto &c = m_cache.scratch(std::size_t(omp_get_thread_num()));
 #pragma omp for schedule(dynamic, chunk)

@@ -174,6 +174,12 @@ public:
         PARTICULA_ASSERT(m_walk.size() == n);
     }
     const std::uint32_t *walk() const { return m_walk.data(); }
+    std::size_t walk_size() const { return m_walk.size(); }
+    /// Keeps in the walk only the particles with active[i] set (individual time steps), in the
+    /// same order.
+    void restrict_walk(std::span<const std::uint8_t> active) {
+        std::erase_if(m_walk, [&](std::uint32_t i) { return active[i] == 0; });
+    }
 
     /// Particles per piece of work in the pair loops: large pieces, so that each thread sweeps
     /// a region of its own, but at least 16 per thread for the balance.

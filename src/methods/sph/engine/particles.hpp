@@ -6,6 +6,7 @@
 // a new column is one declaration here and is sorted and mirrored with the others.
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -56,26 +57,33 @@ struct Particles {
     Column<Real, sorted> rho_half;                      ///< density at the half step
     /// Density: by summation, or carried from step to step by the continuity equation.
     Column<Real, sorted | ghost_after_density> rho;
-    Column<Real, ghost_after_density> omega; ///< grad-h factor
-    Column<Real, ghost_after_density> p;     ///< pressure
-    Column<Real, ghost_after_density> c;     ///< sound speed
-    Column<Real, ghost_after_density> visc;  ///< alpha times Balsara factor
-    Column<Vec<D>, 0> a;                     ///< acceleration
-    Column<Real, 0> de;                      ///< de/dt
-    Column<Real, 0> drho;                    ///< drho/dt (continuity equation)
-    Column<Real, 0> vsig;                    ///< largest signal velocity
-    Column<Real, 0> divv;                    ///< div v
-    Column<Real, 0> curlv;                   ///< |curl v|
-    Column<Real, 0> lapu;                    ///< |lap u| for the conductivity
+    // With individual steps an inactive particle keeps the rates and factors of its last
+    // step, so these are sorted too (with one global step they are recomputed after a sort).
+    Column<Real, sorted | ghost_after_density> omega; ///< grad-h factor
+    Column<Real, ghost_after_density> p;              ///< pressure
+    Column<Real, ghost_after_density> c;              ///< sound speed
+    Column<Real, ghost_after_density> visc;           ///< alpha times Balsara factor
+    Column<Vec<D>, sorted> a;                         ///< acceleration
+    Column<Real, sorted> de;                          ///< de/dt
+    Column<Real, 0> drho;                             ///< drho/dt (continuity equation)
+    Column<Real, sorted> vsig;                        ///< largest signal velocity
+    Column<Real, sorted> divv;                        ///< div v
+    Column<Real, sorted> curlv;                       ///< |curl v|
+    Column<Real, 0> lapu;                             ///< |lap u| for the conductivity
+    // Individual time steps (time_bins.hpp): empty with one global step.
+    Column<std::int32_t, sorted> bin;         ///< time-step bin: step = block / 2^bin
+    Column<std::int64_t, sorted> tick_begin;  ///< start of the particle's step, in block ticks
+    Column<std::int64_t, sorted> tick_length; ///< length of the particle's step, in ticks
+    Column<std::uint8_t, sorted> active;      ///< 1 where the particle's step ends now
 
     /// Calls f(column) for every column above, in declaration order.
     template <class F>
     void for_each_column(F &&f) {
         f(x), f(v), f(m), f(e), f(h), f(id), f(alpha), f(alpha_u), f(divv_old), f(v_half),
             f(e_half), f(rho_half), f(rho), f(omega), f(p), f(c), f(visc), f(a), f(de), f(drho),
-            f(vsig), f(divv), f(curlv), f(lapu);
+            f(vsig), f(divv), f(curlv), f(lapu), f(bin), f(tick_begin), f(tick_length), f(active);
     }
-    static constexpr std::size_t column_count = 24;
+    static constexpr std::size_t column_count = 28;
 };
 
 // Every member is a column and every column is in the list: a column added to the struct

@@ -4,13 +4,15 @@
 // The parts: particles.hpp (the columns), boundaries.hpp (walls and mirror particles),
 // neighbour_cache.hpp (cell lists, walk order, kept and Verlet lists), density.hpp (the h-rho
 // solve), eos.hpp, forces.hpp (the pair loop), switches.hpp (viscosity and conductivity
-// switches) and time_step.hpp (leapfrog kick-drift-kick).  See docs/methods/sph.md.
+// switches), time_step.hpp (leapfrog kick-drift-kick) and time_bins.hpp (individual steps).
+// See docs/methods/sph.md.
 //
 // Every loop is a gather: particle i sums over its neighbours j and writes only its own
 // entries, so results do not depend on the number of threads.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <numeric>
 #include <span>
 #include <vector>
@@ -26,6 +28,7 @@
 #include "engine/neighbour_cache.hpp"
 #include "engine/particles.hpp"
 #include "engine/switches.hpp"
+#include "engine/time_bins.hpp"
 #include "engine/time_step.hpp"
 #include "particula/core/box.hpp"
 #include "particula/core/error.hpp"
@@ -67,23 +70,37 @@ public:
     std::span<Vec<D>> velocities() { return {m_p.v.data(), m_n}; }
     Real next_dt() const { return m_dt_next; }
     const StepStats &stats() const { return m_stats; }
+    /// Individual steps: particles per time-step bin (empty with a global step).
+    std::vector<std::size_t> bin_counts() const { return m_bins.histogram(m_p, m_n); }
+    /// Particle updates (density and forces of one particle) since the start.
+    std::size_t updates() const { return m_updates; }
 
     Real total_mass() const;
     Vec<D> total_momentum() const;
     Real kinetic_energy() const;
     Real thermal_energy() const;
 
-    /// One leapfrog kick-drift-kick step, never past t_stop; returns the step taken.
+    /// One leapfrog kick-drift-kick step, or with individual steps one block of them (every
+    /// particle synchronised at its end), never past t_stop; returns the time advanced.
     Real step(Real t_stop);
 
 private:
+    Real global_step(Real t_stop);
+    /// Individual steps: one step of the active particles, from one tick of the block to the
+    /// next at which a step ends.
+    void sub_step();
+    /// Calls f(j) for every real particle j among the last density loop's candidates of i.
+    template <class F>
+    void for_each_candidate(std::size_t i, F &&f) const;
     void check_initial() const;
-    void compute_forces();
+    /// Densities, forces and time-step criteria of every particle, or (all_active false) of
+    /// those marked active.
+    void compute_forces(bool all_active = true);
     /// How this step finds rho and h (see engine::DensityMode).
     engine::DensityMode density_mode() const;
     /// Densities and h of every real particle, with as many passes of mirror particles as the
     /// growth of h asks; the particles are reordered by cell first when that is due.
-    void solve_density(engine::DensityMode mode);
+    void solve_density(engine::DensityMode mode, bool all_active);
     /// The given h of every real particle: the fixed one, or eta (m/rho)^(1/D).
     void set_h();
     /// Pressure, sound speed and the viscosity parameter times the Balsara factor.
@@ -108,11 +125,14 @@ private:
     bool m_rho_evolved = false; ///< rho follows the continuity equation (after the first sum)
     Real m_h_fixed = 0;
     StepStats m_stats;
+    engine::TimeBins<D> m_bins;
+    std::size_t m_updates = 0;
 };
 
 template <int D, class K, class S>
 Solver<D, K, S>::Solver(InitialData<D> init, const Settings &settings)
-    : m_set(settings), m_box(init.box), m_boundaries(init.box, init.boundary), m_eos(settings) {
+    : m_set(settings), m_box(init.box), m_boundaries(init.box, init.boundary), m_eos(settings),
+      m_bins(m_set) {
     m_n = init.x.size();
     if (m_n == 0) throw InputError("sph: the initial data holds no particles");
     if (init.v.size() != m_n || init.m.size() != m_n || init.e.size() != m_n ||
@@ -136,7 +156,7 @@ Solver<D, K, S>::Solver(InitialData<D> init, const Settings &settings)
     m_h_fixed = m_set.h_fixed;
     if (m_set.smoothing == SmoothingLength::fixed && !(m_h_fixed > 0)) {
         // The fixed h from the initial adaptive solve.
-        solve_density(engine::DensityMode::adaptive);
+        solve_density(engine::DensityMode::adaptive, true);
         m_h_fixed = engine::median_h(m_p, m_n);
     }
     compute_forces(); // the first density by summation, also with the continuity equation
@@ -205,6 +225,46 @@ Real Solver<D, K, S>::thermal_energy() const {
 template <int D, class K, class S>
 Real Solver<D, K, S>::step(Real t_stop) {
     if (!(t_stop > m_t)) return 0;
+    if (m_set.time_steps == TimeSteps::global || m_rho_evolved) return global_step(t_stop);
+    const Real t0 = m_t;
+    m_bins.start(m_p, m_n, m_t, t_stop, m_eos.evolves_energy(),
+                 [this](std::size_t i, auto &&f) { for_each_candidate(i, f); });
+    while (m_bins.open()) sub_step();
+    return m_t - t0;
+}
+
+template <int D, class K, class S>
+void Solver<D, K, S>::sub_step() {
+    const bool evolve_e = m_eos.evolves_energy();
+    m_bins.drift(m_p, m_n, m_bins.advance(m_p, m_n), evolve_e, m_boundaries);
+    m_t = m_bins.time();
+    ++m_step;
+    if (m_set.sort_every > 0 && m_step % m_set.sort_every == 0) m_sort_pending = true;
+    const std::size_t active = m_bins.mark_active(m_p, m_n);
+    compute_forces(active == m_n);
+    m_bins.finish_steps(m_p, m_n, evolve_e);
+    engine::update_switches<D, K>(m_set, m_p, m_n, [this](std::size_t i) {
+        return m_p.active[i] ? m_bins.step_of(m_p, i) : Real(0);
+    });
+    if (m_bins.open())
+        m_bins.restart_active(m_p, m_n, evolve_e, m_boundaries,
+                              [this](std::size_t i, auto &&f) { for_each_candidate(i, f); });
+    check_finite();
+}
+
+template <int D, class K, class S>
+template <class F>
+void Solver<D, K, S>::for_each_candidate(std::size_t i, F &&f) const {
+    const std::uint32_t *list = m_cache.kept_list(i);
+    const std::size_t count = m_cache.kept_count(i);
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t j = list[k];
+        f(j < m_n ? j : m_source[j]);
+    }
+}
+
+template <int D, class K, class S>
+Real Solver<D, K, S>::global_step(Real t_stop) {
     const Real dt = engine::step_length(m_t, t_stop, m_dt_next, m_set.dt_max);
     const bool evolve_e = m_eos.evolves_energy();
     engine::kick_drift(m_p, m_n, dt, evolve_e, m_boundaries);
@@ -218,21 +278,23 @@ Real Solver<D, K, S>::step(Real t_stop) {
         engine::kick_density(m_p, m_n, dt);
         set_h(); // h of the closing density (the forces used the predicted one)
     }
-    engine::update_switches<D, K>(m_set, m_p, m_n, dt);
+    engine::update_switches<D, K>(m_set, m_p, m_n, [dt](std::size_t) { return dt; });
     check_finite();
     return dt;
 }
 
 template <int D, class K, class S>
-void Solver<D, K, S>::compute_forces() {
+void Solver<D, K, S>::compute_forces(bool all_active) {
     m_stats.ghost_passes = 0;
     m_stats.search_seconds = m_stats.density_seconds = m_stats.force_seconds = 0;
     m_stats.lists_rebuilt = m_stats.lists_reused = false;
-    solve_density(density_mode());
+    solve_density(density_mode(), all_active);
     thermodynamics();
     engine::copy_to_ghosts<engine::ghost_after_density>(m_p, m_n, m_source);
     engine::ForceLoop<D, K, S> forces(m_set, m_box, m_p, m_cache, m_pair, m_n);
     m_dt_next = forces.run(engine::median_h(m_p, m_n), m_stats);
+    m_stats.active = m_cache.walk_size();
+    m_updates += m_stats.active;
     engine::drop_ghosts(m_p, m_n);
 }
 
@@ -252,7 +314,7 @@ void Solver<D, K, S>::set_h() {
 }
 
 template <int D, class K, class S>
-void Solver<D, K, S>::solve_density(engine::DensityMode mode) {
+void Solver<D, K, S>::solve_density(engine::DensityMode mode, bool all_active) {
     const Real support = K::support;
     const bool has_walls = m_boundaries.has_walls();
     engine::drop_ghosts(m_p, m_n);
@@ -283,7 +345,7 @@ void Solver<D, K, S>::solve_density(engine::DensityMode mode) {
         }
         const double t_density = omp_get_wtime();
         engine::DensitySolve<D, K, S>(m_set, m_box, m_p, m_cache, m_n)
-            .run(mode, search_h, h_cell, m_stats, m_step, m_t);
+            .run(mode, search_h, h_cell, m_stats, m_step, m_t, all_active);
         m_stats.density_seconds += omp_get_wtime() - t_density;
         ++m_stats.ghost_passes;
         const Real new_max = engine::max_h(m_p, m_n);
