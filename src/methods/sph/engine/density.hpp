@@ -46,17 +46,17 @@ public:
         m_p.h.resize(total);
         if (mode == DensityMode::continuity) m_p.drho.resize(m_n);
         m_cache.prepare(m_n);
-        // The lists are built for every particle at once, so only in a step where all are.
-        const bool usable = total == m_n && m_set.verlet_skin > 0 && all_active;
-        m_plan =
-            m_cache.plan_verlet(std::span<const Vec<D>>(m_p.x.data(), m_n), m_box, usable,
-                                m_set.verlet_skin * K::support * h_cell, light_loop_threads(m_n));
+        const bool usable = total == m_n && m_set.verlet_skin > 0;
+        m_plan = m_cache.plan_verlet(std::span<const Vec<D>>(m_p.x.data(), m_n), m_box, usable,
+                                     m_set.verlet_skin * K::support * h_cell,
+                                     light_loop_threads(m_n), !all_active);
         stats.lists_rebuilt = stats.lists_rebuilt || m_plan.rebuild;
         stats.lists_reused = stats.lists_reused || m_plan.reuse;
         m_search_h = search_h;
         m_cache.build_walk(m_n);
         if (!all_active) m_cache.restrict_walk(m_p.active);
         const std::size_t count = m_cache.walk_size();
+        if (m_plan.lazy) refresh_lists();
         std::size_t pairs = 0, iterations = 0;
         bool failed = false;
         std::size_t failed_at = 0;
@@ -84,6 +84,7 @@ public:
                 }
                 store(i, thread, c, s);
             }
+            if (m_plan.rebuild && !all_active) build_rest_lists(thread);
         }
         if (m_plan.rebuild) m_cache.lists_built(std::span<const Vec<D>>(m_p.x.data(), m_n));
         stats.density_pairs = pairs;
@@ -96,6 +97,53 @@ public:
     }
 
 private:
+    /// The gather radius of particle i's first gather in the h-rho solve and the sweep.
+    Real first_gather_radius(std::size_t i) const {
+        return K::support * std::min(gather_factor * m_p.h[i], m_search_h);
+    }
+    /// Bound on the displacement of any particle since particle i's Verlet list was built.
+    Real list_drift(std::size_t i) const {
+        return m_plan.lazy ? m_cache.drift_since_built(i) : m_plan.max_disp;
+    }
+    bool list_covers(std::size_t i, Real radius) const {
+        return (radius + 2 * list_drift(i)) * (1 + Real(1e-12)) <= m_cache.verlet_radius(i);
+    }
+
+    /// Before the density loop of a lazy step (VerletPlan::lazy): a new list for each walked
+    /// particle whose list no longer covers its first gather (built here, apart from the loop
+    /// that reads the lists, as the storage of a thread may move when it grows).
+    void refresh_lists() {
+        const std::uint32_t *walk = m_cache.walk();
+        const auto count = static_cast<std::ptrdiff_t>(m_cache.walk_size());
+        const int chunk = NeighbourCache<D, S>::pair_chunk(m_cache.walk_size());
+#pragma omp parallel num_threads(pair_loop_threads <D>(m_cache.walk_size()))
+        {
+            const auto thread = std::size_t(omp_get_thread_num());
+#pragma omp for schedule(dynamic, chunk)
+            for (std::ptrdiff_t k = 0; k < count; ++k) {
+                const std::size_t i = walk[k];
+                const Real radius = first_gather_radius(i);
+                if (!list_covers(i, radius))
+                    m_cache.build_verlet_list(i, thread, m_p.x[i], radius + m_cache.skin(),
+                                              [](std::size_t, const Vec<D> &, Real) {});
+            }
+        }
+    }
+
+    /// In a step of the active particles that rebuilds the Verlet lists: the lists of the
+    /// others (every list is built at the same positions), as wide as their density gather.
+    void build_rest_lists(std::size_t thread) {
+        const auto rest = m_cache.rest();
+        const auto count = static_cast<std::ptrdiff_t>(rest.size());
+        const int chunk = NeighbourCache<D, S>::pair_chunk(rest.size());
+#pragma omp for schedule(dynamic, chunk)
+        for (std::ptrdiff_t k = 0; k < count; ++k) {
+            const std::size_t i = rest[std::size_t(k)];
+            m_cache.build_verlet_list(i, thread, m_p.x[i], first_gather_radius(i) + m_cache.skin(),
+                                      [](std::size_t, const Vec<D> &, Real) {});
+        }
+    }
+
     /// The kernel sums of one particle at one h.
     struct Sums {
         Real rho = 0, dwdh = 0, divv = 0;
@@ -181,8 +229,7 @@ private:
             c.push(std::uint32_t(j), dx, r2, m_p.m[j], m_p.v[j] - vi);
         };
         bool from_list = true;
-        if (m_plan.reuse &&
-            (radius + 2 * m_plan.max_disp) * (1 + Real(1e-12)) <= m_cache.verlet_radius(i)) {
+        if (m_plan.reuse && list_covers(i, radius)) {
             // Every particle now within the radius is in the list; then the masses and
             // velocities of those inside.
             const auto list = m_cache.verlet_list(i);
@@ -270,7 +317,7 @@ private:
             m_p.rho[i] = s.sums.rho;
         const Real rho_s = m_p.rho[i];
         if (s.from_list)
-            m_cache.keep_verlet(i, m_plan.max_disp);
+            m_cache.keep_verlet(i, list_drift(i));
         else
             m_cache.keep_candidates(i, thread, c, s.count, s.gather_radius);
         // Omega = 1 - (dh/drho) sum m_j dW/dh with dh/drho = -h/(D rho).

@@ -25,6 +25,10 @@ struct VerletPlan {
     bool rebuild = false;
     bool reuse = false;
     Real max_disp = 0; ///< largest displacement since the lists were built
+    /// A step of the active particles only (individual time steps) past the point of a
+    /// rebuild: each active particle's list is rebuilt on its own when it no longer covers
+    /// its gather radius, the others kept (see drift_since_built).
+    bool lazy = false;
 };
 
 template <int D, class S>
@@ -60,20 +64,31 @@ public:
     /// half the skin is used up and after a reordering; not used with mirror particles (their
     /// set changes every step).
     VerletPlan plan_verlet(std::span<const Vec<D>> x, const Box<D> &box, bool usable,
-                           Real skin_length, int threads) {
+                           Real skin_length, int threads, bool partial = false) {
         VerletPlan plan;
         const std::size_t n = x.size();
         if (usable && m_verlet_valid) {
-            Real max_disp = 0;
+            Real max_disp = 0, last_disp = 0;
+            const bool has_last = m_x_last.size() == n;
             const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) reduction(max : max_disp) num_threads(threads)
+#pragma omp parallel for schedule(static) reduction(max : max_disp, last_disp) num_threads(threads)
             for (std::ptrdiff_t i = 0; i < count; ++i) {
                 const auto k = std::size_t(i);
                 max_disp = std::max(max_disp, norm2(box.separation(x[k], m_x_ref[k])));
+                if (has_last)
+                    last_disp = std::max(last_disp, norm2(box.separation(x[k], m_x_last[k])));
             }
             plan.max_disp = std::sqrt(max_disp);
+            m_drift += std::sqrt(last_disp);
         }
+        if (usable) m_x_last.assign(x.begin(), x.end());
         plan.rebuild = usable && (!m_verlet_valid || 4 * plan.max_disp > m_skin);
+        // Lists rebuilt one by one leave the old ones in the storage: a full rebuild once it
+        // holds twice what the last one built.
+        if (plan.rebuild && partial && m_verlet_valid && stored() < 2 * m_built) {
+            plan.rebuild = false;
+            plan.lazy = true;
+        }
         plan.reuse = usable && m_verlet_valid && !plan.rebuild;
         if (plan.rebuild) {
             plan.max_disp = 0;
@@ -83,14 +98,19 @@ public:
             m_vl_begin.resize(n);
             m_vl_count.resize(n);
             m_vl_radius.assign(n, 0);
+            m_vl_drift.resize(n);
         }
         return plan;
     }
+    /// A bound on how far any particle has moved since particle i's list was built: the sum
+    /// over the steps since of the largest displacement in each.
+    Real drift_since_built(std::size_t i) const { return m_drift - m_vl_drift[i]; }
     Real skin() const { return m_skin; }
     /// After a density loop that rebuilt the lists: their reference positions.
     void lists_built(std::span<const Vec<D>> x) {
         m_x_ref.assign(x.begin(), x.end());
         m_verlet_valid = true;
+        m_built = stored();
     }
     /// The particles were reordered: the lists hold the old indices.
     void invalidate() { m_verlet_valid = false; }
@@ -115,6 +135,7 @@ public:
         m_vl_thread[i] = std::uint32_t(thread);
         m_vl_begin[i] = vl.size();
         m_vl_radius[i] = radius;
+        m_vl_drift[i] = m_drift;
         grid.for_each_neighbour(xi, radius, [&](std::size_t j, const Vec<D> &dx, Real r2) {
             vl.push_back(std::uint32_t(j));
             take(j, dx, r2);
@@ -176,10 +197,15 @@ public:
     const std::uint32_t *walk() const { return m_walk.data(); }
     std::size_t walk_size() const { return m_walk.size(); }
     /// Keeps in the walk only the particles with active[i] set (individual time steps), in the
-    /// same order.
+    /// same order; the others go to rest().
     void restrict_walk(std::span<const std::uint8_t> active) {
+        m_rest.clear();
+        for (std::uint32_t i : m_walk)
+            if (active[i] == 0) m_rest.push_back(i);
         std::erase_if(m_walk, [&](std::uint32_t i) { return active[i] == 0; });
     }
+    /// The real particles left out of the walk by restrict_walk.
+    std::span<const std::uint32_t> rest() const { return m_rest; }
 
     /// Particles per piece of work in the pair loops: large pieces, so that each thread sweeps
     /// a region of its own, but at least 16 per thread for the balance.
@@ -205,8 +231,15 @@ public:
     }
 
 private:
+    /// Entries in the Verlet lists' storage.
+    std::size_t stored() const {
+        std::size_t total = 0;
+        for (const auto &list : m_vl) total += list.size();
+        return total;
+    }
+
     std::vector<Vec<D>> m_x_big; ///< positions of the big_index particles
-    std::vector<std::uint32_t> m_walk;
+    std::vector<std::uint32_t> m_walk, m_rest;
     std::vector<Candidates<D>> m_scratch;
     // Candidate lists of the last density loop: per thread, and per particle where it lies.
     std::vector<IndexList> m_kept;
@@ -218,7 +251,11 @@ private:
     std::vector<std::uint32_t> m_vl_thread, m_vl_count;
     std::vector<std::size_t> m_vl_begin;
     std::vector<Real> m_vl_radius;
+    std::vector<Real> m_vl_drift; ///< m_drift when each list was built
     std::vector<Vec<D>> m_x_ref;
+    std::vector<Vec<D>> m_x_last; ///< positions at the last plan_verlet
+    Real m_drift = 0;             ///< sum of the largest displacement of each step
+    std::size_t m_built = 0;      ///< storage after the last full rebuild
     Real m_skin = 0;
     bool m_verlet_valid = false;
 };

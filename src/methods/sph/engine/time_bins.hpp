@@ -50,8 +50,9 @@ public:
     }
 
     /// Starts a block at t with every particle synchronised (its forces of now): the block is
-    /// the largest criterion, at most 2^K times the smallest, capped by dt_max and landing on
-    /// t_stop as a global step does; bins from the criteria and the limiter, opening kicks.
+    /// the smallest criterion times a power of two (at most 2^K) within the largest, capped by
+    /// dt_max and landing on t_stop as a global step does; bins from the criteria and the
+    /// limiter, opening kicks.
     /// neighbours(i, f) calls f(j) for the real particles near i.
     template <class Neighbours>
     void start(Particles<D> &p, std::size_t n, Real t, Real t_stop, bool evolve_e,
@@ -62,7 +63,12 @@ public:
             lo = std::min(lo, dt);
             hi = std::max(hi, dt);
         }
-        const Real block = std::min({hi, std::ldexp(lo, m_top), m_set.dt_max});
+        // The smallest criterion times the largest power of two within the largest, so that
+        // the particle of the smallest steps it exactly (no particle steps shorter than the
+        // global step would).
+        int levels = 0;
+        while (levels < m_top && std::ldexp(lo, levels + 1) <= hi) ++levels;
+        const Real block = std::min(std::ldexp(lo, levels), m_set.dt_max);
         m_length = step_length(t, t_stop, block, m_set.dt_max);
         m_t0 = t;
         m_t_stop = t_stop;
