@@ -5,8 +5,11 @@
 # time from run.json, steps, relative energy change from diagnostics.csv), then per case and
 # mode the median wall time and the ratio of the medians.
 #   bench/compare_sph_time_steps.sh [build/release/particula] [repeats] [case[:KEY=VALUE,...] ...]
-# e.g. bench/compare_sph_time_steps.sh build/release/particula 3 sedov_3d sod_3d
-#      bench/compare_sph_time_steps.sh build/release/particula 1 sedov_3d:particles.count=48
+# KEY=VALUE pairs after a case apply to both modes; INDIVIDUAL_SETS (space-separated KEY=VALUE)
+# to the individual runs only, e.g.
+#   bench/compare_sph_time_steps.sh build/release/particula 3 sedov_3d sod_3d
+#   INDIVIDUAL_SETS="sph.limiter=2" bench/compare_sph_time_steps.sh build/release/particula 1 \
+#     sedov_3d:particles.count=48
 set -eu
 exe=${1:-build/release/particula}
 repeats=${2:-3}
@@ -26,8 +29,13 @@ for spec in $cases; do
   while [ "$r" -le "$repeats" ]; do
     for mode in global individual; do
       dir="$out/$c-$mode-$r"
+      extra=""
+      if [ "$mode" = individual ]; then
+        for kv in ${INDIVIDUAL_SETS:-}; do extra="$extra --set $kv"; done
+      fi
       # shellcheck disable=SC2086
-      "$exe" run "$c" $sets --set sph.time_steps=$mode --threads 1 --output "$dir" > /dev/null 2>&1
+      "$exe" run "$c" $sets $extra --set sph.time_steps=$mode --threads 1 --output "$dir" \
+        > /dev/null 2>&1
       python3 - "$dir" "$spec" "$mode" "$r" <<'PY'
 import csv, json, sys
 d = sys.argv[1]

@@ -12,10 +12,12 @@
 #include <omp.h>
 
 #include "engine/solver.hpp"
+#include "particula/core/error.hpp"
 #include "particula/exact/sedov.hpp"
 #include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/initial.hpp"
 #include "particula/neighbours/cell_list.hpp"
+#include "test_flows.hpp"
 
 using namespace particula;
 using namespace particula::sph;
@@ -114,8 +116,8 @@ TEST(SphTimeBins, OneBinIsTheGlobalStep) {
 }
 
 TEST(SphTimeBins, EveryParticleIsSynchronisedWhereAStepStops) {
-    // A call to step advances a whole block: it ends exactly at the stop time (an output),
-    // with every particle's step over, and the blast spread over several bins.
+    // The blocks end exactly at the stop time (an output), with every particle's step over,
+    // and the blast spread over several bins; inside a block a stop before its end is refused.
     auto sim = sedov<2>(24, blast_settings(TimeSteps::individual));
     for (Real t_out : {0.003, 0.0071, 0.01}) {
         while (sim.time() < t_out) sim.step(t_out);
@@ -127,6 +129,9 @@ TEST(SphTimeBins, EveryParticleIsSynchronisedWhereAStepStops) {
         for (std::size_t c : bins) used += c > 0 ? 1 : 0;
         EXPECT_GE(used, 3u) << "the hot centre and the cold gas on bins of their own";
     }
+    sim.step(0.02);
+    EXPECT_LT(sim.time(), 0.02);
+    EXPECT_THROW(sim.step(sim.time() + 1e-9), RunError);
     // The velocities are those of the end of every step: kicked, not predicted, so that a
     // uniform cold region far from the blast has not moved.
     for (std::size_t i = 0; i < sim.size(); ++i)
@@ -182,4 +187,35 @@ TEST(SphTimeBins, ResultsIndependentOfThreadCount) {
     ASSERT_EQ(one.size(), two.size());
     for (std::size_t i = 0; i < one.size(); ++i)
         for (int a = 0; a < 3; ++a) ASSERT_EQ(one[i][a], two[i][a]) << i;
+}
+
+TEST(SphTimeBins, VerletListsRebuiltOneByOneGiveTheFreshQueryResults) {
+    // A random 3D flow with a hot slab, on a few bins, long enough for the lists to fall due many
+    // times inside the blocks (each active particle's list is then rebuilt on its own): against a
+    // fresh cell-list query every step the same particles are found, so only the order of the sums
+    // differs (round-off, as SphSolver.VerletListsGiveTheFreshQueryResults for one step).
+    auto run = [](Real skin) {
+        Settings s;
+        s.time_steps = TimeSteps::individual;
+        s.verlet_skin = skin;
+        s.sort_every = 0; // keep the lists across the blocks
+        auto ic = sph_test::random_flow<3>(10, Lattice::cubic, 3);
+        for (std::size_t i = 0; i < ic.x.size(); ++i)
+            if (ic.x[i][0] < 0.3) ic.e[i] *= 256; // a hot slab: steps 16 times shorter
+        CubicSolver<3> sim(std::move(ic), s);
+        std::size_t used = 0;
+        while (sim.time() < 0.02) {
+            sim.step(0.02);
+            std::size_t bins = 0;
+            for (std::size_t c : sim.bin_counts()) bins += c > 0 ? 1 : 0;
+            used = std::max(used, bins);
+        }
+        EXPECT_GE(used, 2u);
+        if (skin > 0) EXPECT_GT(sim.lists_refreshed(), 0u);
+        return std::vector<Vec<3>>(sim.v().begin(), sim.v().end());
+    };
+    const auto lists = run(0.15), fresh = run(0);
+    ASSERT_EQ(lists.size(), fresh.size());
+    for (std::size_t i = 0; i < lists.size(); ++i)
+        for (int a = 0; a < 3; ++a) ASSERT_NEAR(lists[i][a], fresh[i][a], 1e-10) << i;
 }

@@ -48,11 +48,12 @@ struct StepStats {
     std::size_t force_queries = 0; ///< particles whose force loop needed a new cell-list query
     std::size_t active = 0;        ///< particles whose density and forces were computed
     int ghost_passes = 0;
-    bool lists_rebuilt = false; ///< the Verlet lists were built in this step
-    bool lists_reused = false;  ///< the density loop walked Verlet lists built earlier
-    double search_seconds = 0;  ///< cell-list builds (and mirror particles)
-    double density_seconds = 0; ///< h-rho solve with div v, curl v
-    double force_seconds = 0;   ///< pair loop for forces and energy rates
+    bool lists_rebuilt = false;      ///< the Verlet lists were built in this step
+    bool lists_reused = false;       ///< the density loop walked Verlet lists built earlier
+    std::size_t lists_refreshed = 0; ///< Verlet lists rebuilt one by one (individual steps)
+    double search_seconds = 0;       ///< cell-list builds (and mirror particles)
+    double density_seconds = 0;      ///< h-rho solve with div v, curl v
+    double force_seconds = 0;        ///< pair loop for forces and energy rates
 };
 
 /// x^D by multiplication.

@@ -56,7 +56,7 @@ public:
         m_cache.build_walk(m_n);
         if (!all_active) m_cache.restrict_walk(m_p.active);
         const std::size_t count = m_cache.walk_size();
-        if (m_plan.lazy) refresh_lists();
+        if (m_plan.lazy) stats.lists_refreshed += refresh_lists();
         std::size_t pairs = 0, iterations = 0;
         bool failed = false;
         std::size_t failed_at = 0;
@@ -112,22 +112,26 @@ private:
     /// Before the density loop of a lazy step (VerletPlan::lazy): a new list for each walked
     /// particle whose list no longer covers its first gather (built here, apart from the loop
     /// that reads the lists, as the storage of a thread may move when it grows).
-    void refresh_lists() {
+    /// Returns how many lists were built.
+    std::size_t refresh_lists() {
         const std::uint32_t *walk = m_cache.walk();
         const auto count = static_cast<std::ptrdiff_t>(m_cache.walk_size());
         const int chunk = NeighbourCache<D, S>::pair_chunk(m_cache.walk_size());
-#pragma omp parallel num_threads(pair_loop_threads <D>(m_cache.walk_size()))
+        std::size_t built = 0;
+#pragma omp parallel reduction(+ : built) num_threads(pair_loop_threads <D>(m_cache.walk_size()))
         {
             const auto thread = std::size_t(omp_get_thread_num());
 #pragma omp for schedule(dynamic, chunk)
             for (std::ptrdiff_t k = 0; k < count; ++k) {
                 const std::size_t i = walk[k];
                 const Real radius = first_gather_radius(i);
-                if (!list_covers(i, radius))
-                    m_cache.build_verlet_list(i, thread, m_p.x[i], radius + m_cache.skin(),
-                                              [](std::size_t, const Vec<D> &, Real) {});
+                if (list_covers(i, radius)) continue;
+                m_cache.build_verlet_list(i, thread, m_p.x[i], radius + m_cache.skin(),
+                                          [](std::size_t, const Vec<D> &, Real) {});
+                ++built;
             }
         }
+        return built;
     }
 
     /// In a step of the active particles that rebuilds the Verlet lists: the lists of the

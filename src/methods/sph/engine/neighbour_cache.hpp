@@ -84,8 +84,8 @@ public:
         if (usable) m_x_last.assign(x.begin(), x.end());
         plan.rebuild = usable && (!m_verlet_valid || 4 * plan.max_disp > m_skin);
         // Lists rebuilt one by one leave the old ones in the storage: a full rebuild once it
-        // holds twice what the last one built.
-        if (plan.rebuild && partial && m_verlet_valid && stored() < 2 * m_built) {
+        // holds three times what the last one built.
+        if (plan.rebuild && partial && m_verlet_valid && stored() < 3 * m_built) {
             plan.rebuild = false;
             plan.lazy = true;
         }

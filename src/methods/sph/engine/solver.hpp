@@ -74,14 +74,18 @@ public:
     std::vector<std::size_t> bin_counts() const { return m_bins.histogram(m_p, m_n); }
     /// Particle updates (density and forces of one particle) since the start.
     std::size_t updates() const { return m_updates; }
+    /// Verlet lists rebuilt one by one in steps of the active particles, since the start.
+    std::size_t lists_refreshed() const { return m_lists_refreshed; }
 
     Real total_mass() const;
     Vec<D> total_momentum() const;
     Real kinetic_energy() const;
     Real thermal_energy() const;
 
-    /// One leapfrog kick-drift-kick step, or with individual steps one block of them (every
-    /// particle synchronised at its end), never past t_stop; returns the time advanced.
+    /// One leapfrog kick-drift-kick step, never past t_stop; returns the time advanced.  With
+    /// individual steps one step of the active particles: the first of a block starts the
+    /// block (ending at t_stop at the latest, every particle synchronised there), and the
+    /// calls inside it must not stop before its end (RunError).
     Real step(Real t_stop);
 
 private:
@@ -126,7 +130,7 @@ private:
     Real m_h_fixed = 0;
     StepStats m_stats;
     engine::TimeBins<D> m_bins;
-    std::size_t m_updates = 0;
+    std::size_t m_updates = 0, m_lists_refreshed = 0;
 };
 
 template <int D, class K, class S>
@@ -226,10 +230,15 @@ template <int D, class K, class S>
 Real Solver<D, K, S>::step(Real t_stop) {
     if (!(t_stop > m_t)) return 0;
     if (m_set.time_steps == TimeSteps::global || m_rho_evolved) return global_step(t_stop);
+    if (!m_bins.open())
+        m_bins.start(m_p, m_n, m_t, t_stop, m_eos.evolves_energy(),
+                     [this](std::size_t i, auto &&f) { for_each_candidate(i, f); });
+    else if (t_stop < m_bins.end())
+        throw RunError(fmt::format("sph: with individual time steps a step cannot stop at t = "
+                                   "{} inside the block that ends at t = {}; step on to it",
+                                   t_stop, m_bins.end()));
     const Real t0 = m_t;
-    m_bins.start(m_p, m_n, m_t, t_stop, m_eos.evolves_energy(),
-                 [this](std::size_t i, auto &&f) { for_each_candidate(i, f); });
-    while (m_bins.open()) sub_step();
+    sub_step();
     return m_t - t0;
 }
 
@@ -288,6 +297,7 @@ void Solver<D, K, S>::compute_forces(bool all_active) {
     m_stats.ghost_passes = 0;
     m_stats.search_seconds = m_stats.density_seconds = m_stats.force_seconds = 0;
     m_stats.lists_rebuilt = m_stats.lists_reused = false;
+    m_stats.lists_refreshed = 0;
     solve_density(density_mode(), all_active);
     thermodynamics();
     engine::copy_to_ghosts<engine::ghost_after_density>(m_p, m_n, m_source);
@@ -295,6 +305,7 @@ void Solver<D, K, S>::compute_forces(bool all_active) {
     m_dt_next = forces.run(engine::median_h(m_p, m_n), m_stats);
     m_stats.active = m_cache.walk_size();
     m_updates += m_stats.active;
+    m_lists_refreshed += m_stats.lists_refreshed;
     engine::drop_ghosts(m_p, m_n);
 }
 

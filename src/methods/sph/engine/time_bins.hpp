@@ -40,10 +40,9 @@ public:
     std::int64_t now() const { return m_now; }
     std::int64_t ticks() const { return std::int64_t(1) << m_top; }
     /// The time of the current tick: the block's end lands exactly on it (t_stop if reached).
-    Real time() const {
-        if (m_now < ticks()) return m_t0 + Real(m_now) * m_tick;
-        return m_t0 + m_length >= m_t_stop ? m_t_stop : m_t0 + m_length;
-    }
+    Real time() const { return m_now < ticks() ? m_t0 + Real(m_now) * m_tick : end(); }
+    /// The time at which the block ends.
+    Real end() const { return m_t0 + m_length >= m_t_stop ? m_t_stop : m_t0 + m_length; }
     /// Particle i's step.
     Real step_of(const Particles<D> &p, std::size_t i) const {
         return Real(p.tick_length[i]) * m_tick;
