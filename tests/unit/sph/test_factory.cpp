@@ -155,14 +155,13 @@ TEST(SphFactory, KelvinHelmholtzSmoothRampIsInPressureBalance) {
 TEST(SphFactory, TimeStepKeys) {
     // The limiter's factor is a power of two (or 0: off); the bins and the limiter belong to
     // individual steps.
-    EXPECT_NO_THROW(make(sod_text, {"sph.time_steps=\"individual\"", "sph.limiter=8",
-                                    "sph.time_bins=4"}));
+    EXPECT_NO_THROW(
+        make(sod_text, {"sph.time_steps=\"individual\"", "sph.limiter=8", "sph.time_bins=4"}));
     EXPECT_NO_THROW(make(sod_text, {"sph.time_steps=\"individual\"", "sph.limiter=0"}));
     for (const char *limiter : {"sph.limiter=3", "sph.limiter=1", "sph.limiter=-4"})
         EXPECT_THROW(make(sod_text, {"sph.time_steps=\"individual\"", limiter}), InputError)
             << limiter;
-    EXPECT_THROW(make(sod_text, {"sph.time_steps=\"individual\"", "sph.time_bins=0"}),
-                 InputError);
+    EXPECT_THROW(make(sod_text, {"sph.time_steps=\"individual\"", "sph.time_bins=0"}), InputError);
     EXPECT_THROW(make(sod_text, {"sph.time_steps=\"sometimes\""}), InputError);
 }
 
