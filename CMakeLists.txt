@@ -38,6 +38,13 @@ find_package(fmt REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
+# Distributed SPH runs across processes (MPI, docs/parallel.md): on when MPI is found.  Found
+# after HDF5, so that the serial HDF5 library stays the one the writers link.
+find_package(MPI COMPONENTS CXX QUIET)
+option(PARTICULA_MPI "Distributed SPH runs with MPI (default: on when MPI is found)" ${MPI_CXX_FOUND})
+if(PARTICULA_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "PARTICULA_MPI is ON but no MPI was found (install libopenmpi-dev)")
+endif()
 
 add_subdirectory(src)
 add_subdirectory(apps/particula)

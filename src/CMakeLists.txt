@@ -4,7 +4,7 @@
 particula_add_module(NAME core DEPENDS fmt::fmt)
 particula_add_module(NAME expr DEPENDS particula::core)
 
-foreach(m integrators flux exact kernels neighbours mls io)
+foreach(m parallel integrators flux exact kernels neighbours mls io)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt")
     add_subdirectory(${m})
   endif()

@@ -11,4 +11,7 @@ foreach(label unit verification slow)
 endforeach()
 
 add_subdirectory(cli)
+if(PARTICULA_MPI)
+  add_subdirectory(mpi)
+endif()
 add_subdirectory(install)

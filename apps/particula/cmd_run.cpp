@@ -2,6 +2,7 @@
 
 #include "commands.hpp"
 #include "particula/io/config.hpp"
+#include "particula/parallel/mpi.hpp"
 #include "particula/run/progress.hpp"
 #include "particula/run/runner.hpp"
 
@@ -15,15 +16,23 @@ int cmd_run(const CaseOptions &opt, bool plot, Interrupt &interrupt) {
                                           ? std::filesystem::path("runs") / prepared.config.name()
                                           : std::filesystem::path(opt.output);
     run::check_output_dir(out);
-    fmt::print(stderr, "particula: {} ({}, {} particles) -> {}\n", prepared.config.name(),
-               prepared.method, prepared.sim->particle_count(), out.string());
+    // A distributed run: rank 0 writes the run directory and speaks, the others follow.
+    const bool speaks = parallel::rank() == 0;
+    if (speaks)
+        fmt::print(stderr, "particula: {} ({}, {} particles{}) -> {}\n", prepared.config.name(),
+                   prepared.method, prepared.sim->particle_count(),
+                   parallel::active() ? fmt::format(", {} MPI ranks", parallel::size()) : "",
+                   out.string());
     run::RunOptions options;
-    options.output_dir = out;
+    if (speaks) options.output_dir = out;
+    options.progress = speaks;
+    options.follower = !speaks;
     options.threads = opt.threads;
     options.stop = &interrupt.stop;
     interrupt.polled.store(true); // from here a signal stops the loop, which writes the state
     const run::RunSummary summary = run::execute(prepared, options);
     interrupt.polled.store(false);
+    if (!speaks) return summary.interrupted ? 128 + interrupt.signal.load() : 0;
     if (summary.interrupted) {
         fmt::print(stderr, "particula: interrupted at t = {:.6g}; the state reached is in {}\n",
                    summary.outputs.back().time, out.string());

@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "particula/core/error.hpp"
+#include "particula/parallel/mpi.hpp"
 #include "particula/run/build_info.hpp"
 
 namespace {
@@ -71,6 +72,8 @@ void warn_threads(int threads) {
 int main(int argc, char **argv) {
     using namespace particula;
     wait_passively(argv);
+    // MPI when started by mpirun (and built with it); ends with main.
+    const parallel::Session mpi(argc, argv);
     CLI::App app{"particula: particle methods for partial differential equations\n"
                  "(characteristic particles, conservative particles for scalar conservation laws,\n"
                  "shallow water with moving least squares, smoothed particle hydrodynamics)"};
@@ -132,10 +135,11 @@ int main(int argc, char **argv) {
         if (app.got_subcommand(plot_cmd)) return cli::cmd_plot(run_dir);
         if (app.got_subcommand(keys_cmd)) return cli::cmd_keys(keys_method, key_names);
     } catch (const InputError &e) {
-        fmt::print(stderr, "particula: error: {}\n", e.what());
+        // Every rank of a distributed run refuses the same input: reported once.
+        if (parallel::rank() == 0) fmt::print(stderr, "particula: error: {}\n", e.what());
         return 2;
     } catch (const RunError &e) {
-        fmt::print(stderr, "particula: the run failed: {}\n", e.what());
+        if (parallel::rank() == 0) fmt::print(stderr, "particula: the run failed: {}\n", e.what());
         return 3;
     } catch (const Error &e) {
         fmt::print(stderr, "particula: error: {}\n", e.what());

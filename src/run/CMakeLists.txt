@@ -1,4 +1,4 @@
-particula_add_module(NAME run DEPENDS particula::core particula::io OpenMP::OpenMP_CXX
+particula_add_module(NAME run DEPENDS particula::core particula::io particula::parallel OpenMP::OpenMP_CXX
                      particula::sph particula::characteristics
                      particula::conservation_law particula::finite_volume
                      particula::shallow_water)

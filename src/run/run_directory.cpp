@@ -13,6 +13,7 @@
 #include "particula/core/error.hpp"
 #include "particula/io/atomic_file.hpp"
 #include "particula/io/csv.hpp"
+#include "particula/parallel/mpi.hpp"
 #include "particula/run/build_info.hpp"
 
 namespace particula::run {
@@ -142,14 +143,15 @@ void RunDirectory::write_run_json(const RunStatus &st) {
             fmt::format("{}{{\"index\": {}, \"time\": {:.17g}}}", snaps.empty() ? "" : ", ", i, t);
     const std::string text = fmt::format(
         "{{\n  \"program\": \"particula\",\n  \"version\": {},\n  \"git_revision\": {},\n"
-        "  \"compiler\": {},\n  \"case\": {},\n  \"method\": {},\n  \"threads\": {},\n"
+        "  \"compiler\": {},\n  \"case\": {},\n  \"method\": {},\n  \"threads\": {},\n  \"ranks\": "
+        "{},\n"
         "  \"started\": {},\n  \"status\": {},\n  \"error\": {},\n  \"time\": {:.17g},\n"
         "  \"steps\": {},\n  \"particles\": {},\n  \"wall_time_s\": {:.6f},\n"
         "  \"snapshots\": [{}]\n}}\n",
         json_string(version()), json_string(git_revision()), json_string(compiler()),
-        json_string(m_info.run_name), json_string(m_info.method), m_threads, json_string(m_started),
-        json_string(st.status), json_string(st.error), st.time, st.steps, st.particles,
-        st.wall_seconds, snaps);
+        json_string(m_info.run_name), json_string(m_info.method), m_threads, parallel::size(),
+        json_string(m_started), json_string(st.status), json_string(st.error), st.time, st.steps,
+        st.particles, st.wall_seconds, snaps);
     io::write_text_atomically(m_dir / "run.json", text);
 }
 

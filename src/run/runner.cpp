@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <optional>
 
@@ -13,6 +14,7 @@
 #include "particula/io/hdf5_snapshot.hpp"
 #include "particula/io/keys.hpp"
 #include "particula/io/vtk.hpp"
+#include "particula/parallel/mpi.hpp"
 #include "particula/run/progress.hpp"
 #include "particula/run/registry.hpp"
 #include "particula/run/run_directory.hpp"
@@ -111,7 +113,7 @@ void check_totals(const std::vector<Total> &totals, Real t, std::size_t step) {
 /// be absent).
 void hand_out_snapshot(const Simulation &sim, std::size_t index, std::size_t steps,
                        const RunOptions &options, std::optional<RunDirectory> &dir) {
-    if (!options.on_snapshot && !dir) return;
+    if (!options.on_snapshot && !dir && !options.follower) return;
     Snapshot s = sim.snapshot();
     s.step = steps;
     if (options.on_snapshot) options.on_snapshot(index, s);
@@ -128,9 +130,19 @@ RunSummary execute(PreparedRun &run, const RunOptions &options) {
     };
     const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
     std::optional<RunDirectory> dir;
-    if (!options.output_dir.empty())
-        dir.emplace(options.output_dir, run.config.name(), run.method, run.config.resolved_toml(),
-                    threads, run.writers, run.units);
+    std::exception_ptr unopened;
+    try {
+        if (!options.output_dir.empty())
+            dir.emplace(options.output_dir, run.config.name(), run.method,
+                        run.config.resolved_toml(), threads, run.writers, run.units);
+    } catch (const Error &) {
+        unopened = std::current_exception();
+    }
+    // In a distributed run only rank 0 opens the directory: every rank learns if it failed.
+    if (parallel::any(unopened != nullptr)) {
+        if (unopened) std::rethrow_exception(unopened);
+        throw InputError("rank 0 could not open the run directory");
+    }
 
     RunSummary summary;
     RunStatus status{"running", "", 0, sim.particle_count(), 0, sim.time()};
@@ -159,7 +171,8 @@ RunSummary execute(PreparedRun &run, const RunOptions &options) {
             ++index;
         for (const Real target : run.output_times) {
             while (sim.time() < target) {
-                if (options.stop && options.stop->load()) {
+                // Every rank of a distributed run stops at the same step.
+                if (parallel::any(options.stop && options.stop->load())) {
                     summary.interrupted = true;
                     break;
                 }
@@ -170,13 +183,14 @@ RunSummary execute(PreparedRun &run, const RunOptions &options) {
                     throw RunError(
                         fmt::format("the method made no progress at step {}, t = {:.17g}",
                                     summary.steps, before));
-                if (dir && run.diagnostics_every > 0 &&
+                if ((dir || options.follower) && run.diagnostics_every > 0 &&
                     summary.steps % std::size_t(run.diagnostics_every) == 0 &&
                     sim.time() < target) {
                     auto totals = sim.totals();
                     check_totals(totals, sim.time(), summary.steps);
-                    dir->add_diagnostics(sim.time(), summary.steps, last_dt, sim.particle_count(),
-                                         totals, wall());
+                    if (dir)
+                        dir->add_diagnostics(sim.time(), summary.steps, last_dt,
+                                             sim.particle_count(), totals, wall());
                 }
                 progress.update(sim.time(), summary.steps);
             }
@@ -187,9 +201,14 @@ RunSummary execute(PreparedRun &run, const RunOptions &options) {
     } catch (const Error &e) {
         status.status = "failed";
         status.error = e.what();
+        // A failed step fails on every rank together (the last state is gathered from all of
+        // them); any other error of a distributed run is rank 0's alone.
+        const bool together = dynamic_cast<const RunError *>(&e) != nullptr;
+        if (options.follower && together) (void)sim.snapshot();
         if (dir) {
             try {
-                dir->write_snapshot(index, sim.snapshot(), summary.steps);
+                if (together || !parallel::active())
+                    dir->write_snapshot(index, sim.snapshot(), summary.steps);
                 dir->finish_snapshots();
                 dir->flush_diagnostics();
             } catch (const Error &) {

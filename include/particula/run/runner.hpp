@@ -43,6 +43,9 @@ struct RunOptions {
     /// Called with every output snapshot (index, snapshot with its step set), whether or not a
     /// run directory is written: a program that keeps the snapshots in memory.
     std::function<void(std::size_t, const Snapshot &)> on_snapshot{};
+    /// A rank of a distributed run other than rank 0: it writes nothing, but takes every
+    /// snapshot and total that rank 0 takes (the simulation gathers them collectively).
+    bool follower = false;
 };
 
 struct OutputRecord {

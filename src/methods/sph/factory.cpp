@@ -51,6 +51,7 @@ Settings read_settings(io::KeyReader &in, kernels::KernelKind &kernel) {
     s.dt_max = in.real("sph.dt_max");
     s.sort_every = int(in.integer("sph.sort_every"));
     s.verlet_skin = in.real("sph.verlet_skin");
+    s.rebalance_imbalance = in.real("mpi.rebalance_imbalance");
     return s;
 }
 

@@ -181,6 +181,9 @@ std::vector<Key> settings_keys() {
             .doc("re-sort particles by cell every this many steps (0: never)"),
         Key::real("sph.verlet_skin", d.verlet_skin, Bounds::between(0, 1))
             .doc("skin of the density loop's Verlet lists, in kernel supports (0: no lists)"),
+        Key::real("mpi.rebalance_imbalance", d.rebalance_imbalance, Bounds::between(1, 1000))
+            .doc("distributed runs: share the particles out again when the largest work of a "
+                 "rank exceeds the mean by this factor"),
     };
 }
 

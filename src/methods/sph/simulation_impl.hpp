@@ -1,11 +1,13 @@
 #pragma once
 // SphSimulation<D, K>: the Solver behind the Simulation interface, with snapshots, totals and
-// errors against the exact solution.  Included by simulation_{1,2,3}d.cpp only.
+// errors against the exact solution.  Included by simulation_{1,2,3}d.cpp only (and, over the
+// distributed solver's gathered state, by distributed/simulation.hpp).
 #include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "distributed/factory.hpp"
 #include "engine/solver.hpp"
 #include "particula/core/error_norms.hpp"
 #include "particula/kernels/kernels.hpp"
@@ -13,11 +15,12 @@
 #include "particula/methods/sph/keys.hpp"
 #include "particula/methods/sph/simulation.hpp"
 #include "particula/neighbours/cell_list.hpp"
+#include "particula/parallel/mpi.hpp"
 
 namespace particula::sph {
 
-template <int D, class K>
-class SphSimulation final : public Simulation {
+template <int D, class K, class Engine = Solver<D, K, neighbours::CellList<D>>>
+class SphSimulation : public Simulation {
 public:
     SphSimulation(InitialData<D> initial, const Settings &settings, ExactSolution exact)
         : m_solver(std::move(initial), settings), m_exact(std::move(exact)) {}
@@ -137,7 +140,7 @@ public:
                 view(fields::smoothing_lengths, m_solver.h().data(), 1, false)};
     }
 
-    const Solver<D, K, neighbours::CellList<D>> &solver() const { return m_solver; }
+    const Engine &solver() const { return m_solver; }
 
 private:
     void local_coordinates(const Vec<D> &x, const Vec<D> &v, Real &coord, Real &vel) const {
@@ -214,13 +217,18 @@ private:
         return t;
     }
 
-    Solver<D, K, neighbours::CellList<D>> m_solver;
+    Engine m_solver;
     ExactSolution m_exact;
 };
 
 template <int D>
 std::unique_ptr<Simulation> make_simulation(InitialData<D> initial, const Settings &settings,
                                             kernels::KernelKind kernel, ExactSolution exact) {
+#ifdef PARTICULA_HAS_MPI
+    if (parallel::active())
+        return make_distributed_simulation<D>(std::move(initial), settings, kernel,
+                                              std::move(exact));
+#endif
     return kernels::with_kernel<D>(kernel, [&](auto k) -> std::unique_ptr<Simulation> {
         using Kern = decltype(k);
         return std::make_unique<SphSimulation<D, Kern>>(std::move(initial), settings,

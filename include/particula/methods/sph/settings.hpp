@@ -71,6 +71,9 @@ struct Settings {
     /// Skin of the density loop's Verlet lists, in kernel supports at the median h; 0 queries
     /// the cell list afresh every step.
     Real verlet_skin = 0.15;
+    /// Distributed runs (MPI): the particles are shared out again when the largest work of a
+    /// rank exceeds the mean by this factor.
+    Real rebalance_imbalance = 1.1;
 };
 
 /// Initial particle data in D dimensions.

@@ -57,7 +57,7 @@ public:
         std::size_t failed_at = 0;
         const std::uint32_t *walk = m_cache.walk();
         const int chunk = NeighbourCache<D, S>::pair_chunk(m_n);
-        const auto n = static_cast<std::ptrdiff_t>(m_n);
+        const auto n = static_cast<std::ptrdiff_t>(m_cache.walk_size());
 #pragma omp parallel reduction(+ : pairs, iterations) num_threads(pair_loop_threads <D>(m_n))
         {
             const auto thread = std::size_t(omp_get_thread_num());

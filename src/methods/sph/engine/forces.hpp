@@ -48,15 +48,16 @@ public:
         : m_set(set), m_p(p), m_cache(cache), m_pair(pair), m_n(n), m_image(box), m_box(box) {}
 
     /// Forces on the n real particles from every particle and mirror particle; h_median sizes
-    /// the main grid's reach.  Returns the smallest time-step criterion.
-    Real run(Real h_median, StepStats &stats) {
+    /// the main grid's reach, h_max (0: the largest h here) the coarse grid.  Returns the
+    /// smallest time-step criterion.
+    Real run(Real h_median, StepStats &stats, Real h_max = 0) {
         fill_pair_data();
         m_p.a.resize(m_n);
         m_p.de.resize(m_n);
         m_p.vsig.resize(m_n);
         m_p.lapu.resize(m_n);
         const std::size_t total = m_p.x.size();
-        const Real hmax_all = max_h(m_p, total);
+        const Real hmax_all = h_max > 0 ? h_max : max_h(m_p, total);
         // Particles with h above h_big are also put in a coarse grid of their own.
         m_h_big = std::min(hmax_all, gather_factor * h_median);
         m_big_radius = K::support * hmax_all;
@@ -66,7 +67,7 @@ public:
         std::size_t pairs = 0, queries = 0;
         Real dt_min = std::numeric_limits<Real>::infinity();
         const double t_force = omp_get_wtime();
-        const auto n = static_cast<std::ptrdiff_t>(m_n);
+        const auto n = static_cast<std::ptrdiff_t>(m_cache.walk_size());
         const std::uint32_t *walk = m_cache.walk();
         const int chunk = NeighbourCache<D, S>::pair_chunk(m_n);
 #pragma omp parallel reduction(+ : pairs, queries) reduction(min : dt_min) num_threads(pair_loop_threads<D>(m_n))

@@ -43,6 +43,10 @@ public:
     S grid;                             ///< cell list of every particle (real and mirror)
     S big_grid;                         ///< only the particles with a large h
     std::vector<std::size_t> big_index; ///< big_grid's entry k is particle big_index[k]
+    /// Which of the n real particles the pair loops compute (empty: all of them).  In a
+    /// distributed run the others are halo copies of particles another process computes:
+    /// neighbours, never walked.
+    std::vector<unsigned char> computed;
 
     /// Sizes the per-thread and per-particle arrays of the density loop.
     void prepare(std::size_t n) {
@@ -170,10 +174,13 @@ public:
                         for (std::size_t ix = tx; ix < std::min(tx + walk_tile, nc[0]); ++ix)
                             for (std::size_t j :
                                  grid.cell_particles((iz * nc[1] + iy) * nc[0] + ix))
-                                if (j < n) m_walk.push_back(std::uint32_t(j));
-        PARTICULA_ASSERT(m_walk.size() == n);
+                                if (j < n && (computed.empty() || computed[j] != 0))
+                                    m_walk.push_back(std::uint32_t(j));
+        PARTICULA_ASSERT(!computed.empty() || m_walk.size() == n);
     }
     const std::uint32_t *walk() const { return m_walk.data(); }
+    /// The particles the pair loops visit: n, or the computed ones.
+    std::size_t walk_size() const { return m_walk.size(); }
 
     /// Particles per piece of work in the pair loops: large pieces, so that each thread sweeps
     /// a region of its own, but at least 16 per thread for the balance.

@@ -1,0 +1,378 @@
+#pragma once
+// The SPH engine distributed over MPI ranks.  Each rank holds the particles whose Morton keys
+// fall in its range (decomposition.hpp); a step is the engine's (kick-drift, h-rho solve,
+// forces, kick) with, in between, the particles that left a rank's range sent to their new
+// rank, and the halo (halo.hpp) received before the density loop (positions, velocities,
+// masses, identifiers) and refreshed after it (what the force loop reads).
+//
+// Results do not depend on the number of ranks, bit for bit: on every rank the particles and
+// the halo are kept in the order of (Morton key, identifier), a function of the particles
+// alone; the cell list reports a cell's particles in that order, so each particle's neighbour
+// sums run over the same neighbours in the same order as on one rank.  Every quantity that
+// sizes the searches (largest and median h) and the time step are global (exact reductions),
+// and totals are summed in identifier order (gather.hpp).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <numeric>
+#include <span>
+#include <vector>
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "distributed/columns.hpp"
+#include "distributed/comm.hpp"
+#include "distributed/decomposition.hpp"
+#include "distributed/halo.hpp"
+#include "engine/boundaries.hpp"
+#include "engine/common.hpp"
+#include "engine/density.hpp"
+#include "engine/eos.hpp"
+#include "engine/forces.hpp"
+#include "engine/neighbour_cache.hpp"
+#include "engine/particles.hpp"
+#include "engine/switches.hpp"
+#include "engine/time_step.hpp"
+#include "particula/core/box.hpp"
+#include "particula/core/error.hpp"
+#include "particula/methods/sph/settings.hpp"
+#include "particula/neighbours/cell_list.hpp"
+
+namespace particula::sph::distributed {
+
+/// Communication of the last step, for the diagnostics and docs/parallel.md.
+struct CommStats {
+    std::size_t halo = 0;       ///< halo particles received
+    std::size_t migrated = 0;   ///< particles that changed rank
+    std::size_t bytes_sent = 0; ///< by this rank, all exchanges of the step
+    int halo_rounds = 0;        ///< halo exchanges (more than one when a reach was too short)
+};
+
+template <int D, class K>
+class Solver {
+public:
+    using Grid = neighbours::CellList<D>;
+
+    Solver(InitialData<D> init, const Settings &settings);
+
+    std::size_t local_size() const { return m_own; }
+    std::size_t global_size() const { return m_total; }
+    Real time() const { return m_t; }
+    long steps() const { return m_step; }
+    const Box<D> &box() const { return m_box; }
+    const Settings &settings() const { return m_set; }
+    const engine::Particles<D> &particles() const { return m_p; }
+    Real next_dt() const { return m_dt_next; }
+    const engine::StepStats &stats() const { return m_stats; }
+    const CommStats &comm() const { return m_comm; }
+    /// Largest work of a rank over the mean, measured in the last step.
+    Real imbalance() const { return m_imbalance; }
+    std::size_t rebalances() const { return m_dec.rebalances(); }
+
+    Real step(Real t_stop);
+
+private:
+    void check_initial(const InitialData<D> &init) const;
+    void compute_forces();
+    engine::DensityMode density_mode() const;
+    void solve_density(engine::DensityMode mode);
+    void set_h();
+    void thermodynamics();
+    void check_finite();
+    /// Sends the particles that left this rank's range to their ranks; rebalances first when
+    /// the measured work is uneven.
+    void migrate();
+    void rebalance_if_uneven();
+    /// Receives the halo for a density loop with h up to search_h; `widen` scales the reaches.
+    void receive_halo(Real search_h, Real widen);
+    /// Whether the last density loop found every neighbour within the halo received.
+    bool halo_covered(Real widen) const;
+    /// After the density loop: what the force loop reads of the halo particles.
+    void refresh_halo();
+    /// Back to this rank's particles only, in their order.
+    void drop_halo();
+    /// Particles [0, count) in the order of (key, identifier).
+    void sort_by_key(std::size_t count);
+    Real global_median_h() const;
+    Real global_max_h() const;
+    /// Where this rank's particle k is: k, or its place among the halo.
+    std::size_t own(std::size_t k) const { return m_merged ? m_own_slot[k] : k; }
+
+    Settings m_set;
+    Box<D> m_box;
+    engine::Boundaries<D> m_boundaries;
+    engine::EquationOfState m_eos;
+    std::size_t m_total = 0; ///< particles on all ranks
+    std::size_t m_own = 0;   ///< this rank's particles
+    std::size_t m_n = 0;     ///< this rank's and halo particles (the engine's real ones)
+    engine::Particles<D> m_p;
+    std::vector<std::size_t> m_source;
+    std::vector<engine::PairData<D>> m_pair;
+    engine::NeighbourCache<D, Grid> m_cache;
+    Decomposition m_dec;
+    std::vector<std::uint64_t> m_work; ///< per particle of this rank, from the last step
+    Real m_imbalance = 1;
+    // The halo: what this rank sent to each rank (its particle numbers before the merge),
+    // where its particles and the received ones went in the merged order, the reaches.
+    std::vector<std::vector<std::size_t>> m_sent;
+    std::vector<std::size_t> m_own_slot, m_halo_slot;
+    std::vector<Real> m_h_sent; ///< h of this rank's particles when the halo was chosen
+    Real m_reach = 0;           ///< this rank's density reach
+    bool m_merged = false;      ///< the halo is in the arrays
+    Real m_t = 0;
+    Real m_dt_next = 0;
+    long m_step = 0;
+    bool m_rho_evolved = false;
+    Real m_h_fixed = 0;
+    engine::StepStats m_stats;
+    CommStats m_comm;
+};
+
+template <int D, class K>
+Solver<D, K>::Solver(InitialData<D> init, const Settings &settings)
+    : m_set(settings), m_box(init.box), m_boundaries(init.box, init.boundary), m_eos(settings) {
+    // Verlet lists keep an order of their own from step to step: here every list is a fresh
+    // query of the cell list, in the order of the keys.
+    m_set.verlet_skin = 0;
+    check_initial(init);
+    m_total = init.x.size();
+    // Every rank read the whole initial data; each starts with an even share of it, then the
+    // cuts balance the counts and the particles go to their ranks.
+    const auto ranks = std::size_t(world_size()), me = std::size_t(world_rank());
+    const std::size_t begin = m_total * me / ranks, end = m_total * (me + 1) / ranks;
+    m_own = m_n = end - begin;
+    auto take = [&](auto &col, auto &values) {
+        col.assign(values.begin() + std::ptrdiff_t(begin), values.begin() + std::ptrdiff_t(end));
+    };
+    take(m_p.x, init.x);
+    take(m_p.v, init.v);
+    take(m_p.m, init.m);
+    take(m_p.e, init.e);
+    take(m_p.h, init.h);
+    m_p.id.resize(m_own);
+    std::iota(m_p.id.begin(), m_p.id.end(), ParticleId(begin + 1));
+    m_p.alpha.assign(m_own, m_set.viscosity_switch == ViscositySwitch::none ? m_set.alpha
+                                                                            : m_set.alpha_min);
+    m_p.divv_old.assign(m_own, 0);
+    m_p.alpha_u.assign(m_own, m_set.conductivity_switch ? Real(0) : m_set.alpha_u);
+    m_work.assign(m_own, 1);
+    std::vector<std::uint64_t> keys(m_own);
+    for (std::size_t i = 0; i < m_own; ++i) keys[i] = morton_key<D>(m_p.x[i], m_box);
+    m_dec.template rebalance<D>(keys, m_work);
+    migrate();
+    m_work.assign(m_own, 1);
+    m_h_fixed = m_set.h_fixed;
+    // (The fixed h of an adaptive solve, as on one process.)
+    if (m_set.smoothing == SmoothingLength::fixed && !(m_h_fixed > 0)) {
+        solve_density(engine::DensityMode::adaptive);
+        drop_halo();
+        m_h_fixed = global_median_h();
+    }
+    compute_forces();
+    m_rho_evolved = m_set.density == Density::continuity;
+    if (m_rho_evolved) {
+        m_p.drho.resize(m_own);
+        for (std::size_t i = 0; i < m_own; ++i)
+            m_p.drho[i] = -m_p.rho[i] * m_p.omega[i] * m_p.divv[i];
+    }
+    if (m_set.viscosity_switch == ViscositySwitch::cullen_dehnen)
+        m_p.divv_old.assign(m_p.divv.begin(), m_p.divv.end());
+    check_finite();
+}
+
+template <int D, class K>
+void Solver<D, K>::check_initial(const InitialData<D> &init) const {
+    const std::size_t n = init.x.size();
+    if (n == 0) throw InputError("sph: the initial data holds no particles");
+    if (init.v.size() != n || init.m.size() != n || init.e.size() != n || init.h.size() != n)
+        throw InputError("sph: initial arrays of different lengths");
+    for (std::size_t i = 0; i < n; ++i) {
+        const char *bad = nullptr;
+        if (!m_box.contains(init.x[i])) bad = "a position outside the box";
+        if (!(init.m[i] > 0) || !std::isfinite(init.m[i])) bad = "a mass that is not > 0";
+        if (m_eos.evolves_energy() && (!(init.e[i] >= 0) || !std::isfinite(init.e[i])))
+            bad = "an internal energy that is not finite and >= 0";
+        if (!(init.h[i] > 0) || !std::isfinite(init.h[i])) bad = "a smoothing length not > 0";
+        for (int a = 0; a < D; ++a)
+            if (!std::isfinite(init.v[i][a])) bad = "a non-finite velocity";
+        if (bad != nullptr) throw InputError(fmt::format("sph: particle {} has {}", i + 1, bad));
+    }
+}
+
+template <int D, class K>
+Real Solver<D, K>::step(Real t_stop) {
+    if (!(t_stop > m_t)) return 0;
+    const Real dt = engine::step_length(m_t, t_stop, m_dt_next, m_set.dt_max);
+    const bool evolve_e = m_eos.evolves_energy();
+    engine::kick_drift(m_p, m_own, dt, evolve_e, m_boundaries);
+    if (m_rho_evolved) engine::predict_density(m_p, m_own, dt);
+    m_t = (m_t + dt >= t_stop) ? t_stop : m_t + dt;
+    ++m_step;
+    compute_forces();
+    engine::kick(m_p, m_own, dt, evolve_e);
+    if (m_rho_evolved) {
+        engine::kick_density(m_p, m_own, dt);
+        set_h();
+    }
+    engine::update_switches<D, K>(m_set, m_p, m_own, dt);
+    check_finite();
+    return dt;
+}
+
+template <int D, class K>
+void Solver<D, K>::compute_forces() {
+    m_stats.ghost_passes = 0;
+    m_stats.search_seconds = m_stats.density_seconds = m_stats.force_seconds = 0;
+    m_comm = CommStats{};
+    rebalance_if_uneven();
+    migrate();
+    solve_density(density_mode());
+    thermodynamics();
+    refresh_halo();
+    engine::copy_to_ghosts<engine::ghost_after_density>(m_p, m_n, m_source);
+    const Real h_median = global_median_h(), h_max = global_max_h();
+    engine::ForceLoop<D, K, Grid> forces(m_set, m_box, m_p, m_cache, m_pair, m_n);
+    m_dt_next = min_all(forces.run(h_median, m_stats, h_max));
+    engine::drop_ghosts(m_p, m_n);
+    // The work of each particle for the next balance: its neighbour candidates.
+    m_work.resize(m_own);
+    for (std::size_t k = 0; k < m_own; ++k) m_work[k] = 1 + m_cache.kept_count(m_own_slot[k]);
+    drop_halo();
+}
+
+template <int D, class K>
+engine::DensityMode Solver<D, K>::density_mode() const {
+    if (m_rho_evolved) return engine::DensityMode::continuity;
+    if (m_set.smoothing == SmoothingLength::fixed) return engine::DensityMode::summation_at_h;
+    return engine::DensityMode::adaptive;
+}
+
+template <int D, class K>
+void Solver<D, K>::set_h() {
+    const bool fixed = m_set.smoothing == SmoothingLength::fixed;
+    for (std::size_t i = 0; i < m_own; ++i)
+        m_p.h[i] =
+            fixed ? m_h_fixed : m_set.eta * std::pow(m_p.m[i] / m_p.rho[i], Real(1) / Real(D));
+}
+
+template <int D, class K>
+void Solver<D, K>::solve_density(engine::DensityMode mode) {
+    const Real support = K::support;
+    if (mode != engine::DensityMode::adaptive) set_h();
+    Real hmax = global_max_h();
+    const Real h_cell = global_median_h();
+    Real growth = Real(1.5);
+    for (int pass = 0;; ++pass) {
+        const Real search_h = growth * hmax;
+        const std::vector<Real> h_start(m_p.h.begin(), m_p.h.begin() + std::ptrdiff_t(m_own));
+        for (Real widen = 1;; widen *= 2) {
+            receive_halo(search_h, widen);
+            if (m_boundaries.has_walls())
+                m_boundaries.make_ghosts(m_p, m_n, support * search_h, m_source);
+            else
+                m_source.clear();
+            const double t_search = omp_get_wtime();
+            m_cache.grid.build(std::span<const Vec<D>>(m_p.x.data(), m_p.x.size()), m_box,
+                               support * Real(1.1) * h_cell);
+            m_stats.search_seconds += omp_get_wtime() - t_search;
+            const double t_density = omp_get_wtime();
+            collectively([&] {
+                engine::DensitySolve<D, K, Grid>(m_set, m_box, m_p, m_cache, m_n)
+                    .run(mode, search_h, h_cell, m_stats, m_step, m_t);
+            });
+            m_stats.density_seconds += omp_get_wtime() - t_density;
+            if (!any_all(!halo_covered(widen))) break;
+            // A reach was too short: the same loop again, from the same h, with a wider halo.
+            engine::drop_ghosts(m_p, m_n);
+            drop_halo();
+            std::copy(h_start.begin(), h_start.end(), m_p.h.begin());
+        }
+        ++m_stats.ghost_passes;
+        const Real new_max = global_max_h();
+        if (new_max < search_h * Real(0.999)) break;
+        if (pass > 20) throw RunError("sph: the smoothing lengths grow without bound");
+        hmax = new_max;
+        growth *= 2;
+        engine::drop_ghosts(m_p, m_n);
+        drop_halo();
+    }
+}
+
+template <int D, class K>
+void Solver<D, K>::thermodynamics() {
+    m_p.p.resize(m_n);
+    m_p.c.resize(m_n);
+    m_p.visc.resize(m_n);
+    const bool balsara = m_set.balsara && D > 1;
+    for (std::size_t k = 0; k < m_own; ++k) {
+        const std::size_t i = m_own_slot[k];
+        m_p.p[i] = m_eos.pressure(m_p.rho[i], m_p.e[i]);
+        m_p.c[i] = m_eos.sound_speed_of(m_p.rho[i], m_p.p[i]);
+        const Real b =
+            balsara ? engine::balsara_factor(m_p.divv[i], m_p.curlv[i], m_p.c[i], m_p.h[i]) : 1;
+        m_p.visc[i] = m_p.alpha[i] * b;
+    }
+}
+
+template <int D, class K>
+void Solver<D, K>::check_finite() {
+    // The smallest identifier with a bad value on any rank, so that the message does not
+    // depend on the ranks.
+    auto bad_field = [&](std::size_t i) -> const char * {
+        for (int a = 0; a < D; ++a) {
+            if (!std::isfinite(m_p.x[i][a])) return "position";
+            if (!std::isfinite(m_p.v[i][a])) return "velocity";
+        }
+        if (!std::isfinite(m_p.e[i])) return "internal energy";
+        if (!std::isfinite(m_p.rho[i]) || !(m_p.rho[i] > 0)) return "density";
+        if (!std::isfinite(m_p.h[i])) return "smoothing length";
+        if (!std::isfinite(m_p.p[i])) return "pressure";
+        return nullptr;
+    };
+    std::uint64_t first = ~std::uint64_t(0);
+    for (std::size_t i = 0; i < m_own; ++i)
+        if (bad_field(i) != nullptr) first = std::min<std::uint64_t>(first, m_p.id[i]);
+    MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_UINT64_T, MPI_MIN, MPI_COMM_WORLD);
+    collectively([&] {
+        for (std::size_t i = 0; i < m_own; ++i)
+            if (m_p.id[i] == first)
+                throw RunError(fmt::format("sph: non-finite {} of particle {} at step {}, t = {}",
+                                           bad_field(i), first, m_step, m_t));
+    });
+    if (!std::isfinite(m_dt_next) || !(m_dt_next > 0))
+        throw RunError(fmt::format("sph: non-finite time step at step {}, t = {}", m_step, m_t));
+}
+
+template <int D, class K>
+Real Solver<D, K>::global_max_h() const {
+    Real h = 0;
+    for (std::size_t k = 0; k < m_own; ++k) h = std::max(h, m_p.h[own(k)]);
+    return max_all(h);
+}
+
+template <int D, class K>
+Real Solver<D, K>::global_median_h() const {
+    // Every stride-th identifier, whichever rank holds it: the same sample on any ranks.
+    const std::size_t stride = std::max<std::size_t>(1, m_total / 4096);
+    std::vector<Real> mine;
+    for (std::size_t k = 0; k < m_own; ++k)
+        if ((m_p.id[own(k)] - 1) % stride == 0) mine.push_back(m_p.h[own(k)]);
+    const int ranks = world_size();
+    std::vector<int> counts(static_cast<std::size_t>(ranks)),
+        displs(static_cast<std::size_t>(ranks), 0);
+    const int count = int(mine.size());
+    MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    for (std::size_t r = 1; r < counts.size(); ++r) displs[r] = displs[r - 1] + counts[r - 1];
+    std::vector<Real> hs(std::size_t(displs.back() + counts.back()));
+    MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, hs.data(), counts.data(), displs.data(),
+                   MPI_DOUBLE, MPI_COMM_WORLD);
+    auto mid = hs.begin() + std::ptrdiff_t(hs.size() / 2);
+    std::nth_element(hs.begin(), mid, hs.end());
+    return *mid;
+}
+
+} // namespace particula::sph::distributed
+
+#include "distributed/solver_exchange.hpp"

@@ -1,0 +1,186 @@
+#pragma once
+// The distributed solver's exchanges (included by solver.hpp): migration of the particles to
+// the rank of their key, the halo before the density loop and its refresh after it.
+#include "distributed/solver.hpp"
+
+namespace particula::sph::distributed {
+
+namespace detail {
+
+/// The permutation that orders the first `count` particles by (key, identifier).
+template <int D>
+std::vector<std::size_t> key_order(const engine::Particles<D> &p, std::size_t count,
+                                   const Box<D> &box) {
+    std::vector<std::uint64_t> key(count);
+    for (std::size_t i = 0; i < count; ++i) key[i] = morton_key<D>(p.x[i], box);
+    std::vector<std::size_t> perm(count);
+    std::iota(perm.begin(), perm.end(), std::size_t(0));
+    std::sort(perm.begin(), perm.end(), [&](std::size_t a, std::size_t b) {
+        return key[a] != key[b] ? key[a] < key[b] : p.id[a] < p.id[b];
+    });
+    return perm;
+}
+
+/// Unpacks what every rank sent (records of the mask) into the entries place(0), place(1),
+/// ... in the order of the sending ranks; returns the count.
+template <int D, class Place>
+std::size_t unpack_all(engine::Particles<D> &p, ColumnMask mask, const Received &got, Place place) {
+    const std::size_t record = record_bytes(p, mask);
+    std::size_t done = 0;
+    for (std::size_t s = 0; s + 1 < got.offset.size(); ++s) {
+        const std::size_t count = (got.offset[s + 1] - got.offset[s]) / record;
+        unpack(p, mask, got.bytes.data() + got.offset[s], count,
+               [&](std::size_t m) { return place(done + m); });
+        done += count;
+    }
+    return done;
+}
+
+inline std::size_t total_bytes(const std::vector<std::vector<char>> &send) {
+    std::size_t b = 0;
+    for (const auto &s : send) b += s.size();
+    return b;
+}
+
+} // namespace detail
+
+template <int D, class K>
+void Solver<D, K>::rebalance_if_uneven() {
+    std::uint64_t mine = 0;
+    for (std::size_t k = 0; k < m_own; ++k) mine += m_work[k];
+    const std::uint64_t total = sum_all(mine), most = max_all_u(mine);
+    const int ranks = world_size();
+    m_imbalance = total > 0 ? Real(most) * Real(ranks) / Real(total) : 1;
+    if (ranks == 1 || !(m_imbalance > m_set.rebalance_imbalance)) return;
+    std::vector<std::uint64_t> keys(m_own);
+    for (std::size_t i = 0; i < m_own; ++i) keys[i] = morton_key<D>(m_p.x[i], m_box);
+    m_dec.template rebalance<D>(keys, m_work);
+}
+
+template <int D, class K>
+void Solver<D, K>::migrate() {
+    const auto ranks = std::size_t(world_size());
+    const int me = world_rank();
+    std::vector<std::vector<std::size_t>> out(ranks);
+    std::vector<std::size_t> stay;
+    for (std::size_t i = 0; i < m_own; ++i) {
+        const int r = m_dec.owner(morton_key<D>(m_p.x[i], m_box));
+        (r == me ? stay : out[std::size_t(r)]).push_back(i);
+    }
+    const ColumnMask mask = columns_with(m_p, engine::sorted);
+    std::vector<std::vector<char>> send(ranks);
+    auto same = [](std::size_t i) { return i; };
+    for (std::size_t r = 0; r < ranks; ++r) {
+        if (!out[r].empty()) pack(m_p, mask, out[r], same, send[r]);
+        m_comm.migrated += out[r].size();
+    }
+    m_comm.bytes_sent += detail::total_bytes(send);
+    const Received got = exchange(send);
+    select(m_p, m_own, stay);
+    const std::size_t kept = stay.size();
+    const std::size_t arrived =
+        (got.offset.back()) / std::max<std::size_t>(1, record_bytes(m_p, mask));
+    resize_columns(m_p, mask, kept + arrived);
+    detail::unpack_all(m_p, mask, got, [&](std::size_t m) { return kept + m; });
+    m_own = m_n = kept + arrived;
+    sort_by_key(m_own);
+}
+
+template <int D, class K>
+void Solver<D, K>::sort_by_key(std::size_t count) {
+    select(m_p, count, detail::key_order(m_p, count, m_box));
+}
+
+template <int D, class K>
+void Solver<D, K>::receive_halo(Real search_h, Real widen) {
+    const Real support = K::support, margin = Real(1.25) * widen;
+    m_reach =
+        support * std::min(search_h, margin * engine::gather_factor * engine::max_h(m_p, m_own));
+    const auto regions = all_regions(region_of(m_p.x, m_own, m_reach));
+    const auto ranks = std::size_t(world_size()), me = std::size_t(world_rank());
+    m_sent.assign(ranks, {});
+    m_h_sent.assign(m_p.h.begin(), m_p.h.begin() + std::ptrdiff_t(m_own));
+    for (std::size_t i = 0; i < m_own; ++i) {
+        const Real own_reach = margin * support * m_p.h[i];
+        for (std::size_t r = 0; r < ranks; ++r) {
+            if (r == me || regions[r].occupied == 0) continue;
+            // A little wider than needed: a particle too many changes no sum.
+            const Real reach = Real(1.01) * std::max(regions[r].reach, own_reach);
+            if (distance2(m_p.x[i], regions[r], m_box) < reach * reach) m_sent[r].push_back(i);
+        }
+    }
+    const ColumnMask mask = column_bit(m_p, m_p.x) | column_bit(m_p, m_p.v) |
+                            column_bit(m_p, m_p.m) | column_bit(m_p, m_p.id);
+    std::vector<std::vector<char>> send(ranks);
+    auto same = [](std::size_t i) { return i; };
+    for (std::size_t r = 0; r < ranks; ++r)
+        if (!m_sent[r].empty()) pack(m_p, mask, m_sent[r], same, send[r]);
+    m_comm.bytes_sent += detail::total_bytes(send);
+    ++m_comm.halo_rounds;
+    const Received got = exchange(send);
+    const std::size_t halo = got.offset.back() / record_bytes(m_p, mask);
+    m_comm.halo = halo;
+    m_n = m_own + halo;
+    resize_columns(m_p, columns_with(m_p, engine::sorted), m_n);
+    detail::unpack_all(m_p, mask, got, [&](std::size_t m) { return m_own + m; });
+    // One order for the particles and the halo: the cell list reports each cell's particles
+    // in it, whichever rank they belong to.
+    const auto perm = detail::key_order(m_p, m_n, m_box);
+    select(m_p, m_n, perm);
+    m_own_slot.resize(m_own);
+    m_halo_slot.resize(halo);
+    m_cache.computed.assign(m_n, 0);
+    for (std::size_t k = 0; k < m_n; ++k) {
+        if (perm[k] < m_own) {
+            m_own_slot[perm[k]] = k;
+            m_cache.computed[k] = 1;
+        } else {
+            m_halo_slot[perm[k] - m_own] = k;
+        }
+    }
+    m_merged = true;
+}
+
+template <int D, class K>
+bool Solver<D, K>::halo_covered(Real widen) const {
+    const Real margin = Real(1.25) * widen;
+    for (std::size_t k = 0; k < m_own; ++k) {
+        const std::size_t i = m_own_slot[k];
+        if (m_cache.kept_radius(i) > m_reach) return false;
+        if (m_p.h[i] > margin * m_h_sent[k]) return false;
+    }
+    return true;
+}
+
+template <int D, class K>
+void Solver<D, K>::refresh_halo() {
+    ColumnMask mask = 0;
+    {
+        unsigned k = 0;
+        m_p.for_each_column([&](auto &col) {
+            if ((engine::roles_of<decltype(col)> & engine::ghost_after_density) != 0)
+                mask |= 1u << k;
+            ++k;
+        });
+    }
+    const auto ranks = std::size_t(world_size());
+    std::vector<std::vector<char>> send(ranks);
+    auto slot = [&](std::size_t i) { return m_own_slot[i]; };
+    for (std::size_t r = 0; r < ranks; ++r)
+        if (!m_sent[r].empty()) pack(m_p, mask, m_sent[r], slot, send[r]);
+    m_comm.bytes_sent += detail::total_bytes(send);
+    const Received got = exchange(send);
+    detail::unpack_all(m_p, mask, got, [&](std::size_t m) { return m_halo_slot[m]; });
+}
+
+template <int D, class K>
+void Solver<D, K>::drop_halo() {
+    engine::drop_ghosts(m_p, m_n);
+    if (!m_merged) return;
+    select(m_p, m_n, m_own_slot);
+    m_n = m_own;
+    m_cache.computed.clear();
+    m_merged = false;
+}
+
+} // namespace particula::sph::distributed

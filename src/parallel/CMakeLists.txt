@@ -1,0 +1,5 @@
+particula_add_module(NAME parallel DEPENDS particula::core)
+if(PARTICULA_MPI)
+  target_link_libraries(particula_parallel PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(particula_parallel PUBLIC PARTICULA_HAS_MPI=1)
+endif()

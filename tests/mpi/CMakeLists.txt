@@ -1,0 +1,14 @@
+# Distributed runs (label mpi): each case on 1, 2, 3 and 4 ranks through mpirun, the final
+# particles bit-identical to the 1-rank run's.  Small counts and short end times.
+set(mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
+function(particula_mpi_test name)
+  add_test(NAME mpi.${name} COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_bit_identical.sh"
+           $<TARGET_FILE:particula> ${ARGN})
+  set_tests_properties(mpi.${name} PROPERTIES LABELS mpi ENVIRONMENT "${mpi_env}" TIMEOUT 120)
+endfunction()
+set(short --set output.initial=true --set output.csv=false)
+particula_mpi_test(sod sod ${short} --set particles.count=100 --set time.end=0.01 --set "output.times=[0.01]")
+particula_mpi_test(sedov_2d sedov_2d --momentum ${short} --set particles.count=24 --set time.end=0.004 --set "output.times=[0.004]")
+particula_mpi_test(gresho_2d gresho_2d --momentum ${short} --set particles.count=24 --set time.end=0.02 --set "output.times=[0.02]")
+particula_mpi_test(kelvin_helmholtz_2d kelvin_helmholtz_2d --momentum ${short} --set particles.count=24 --set time.end=0.02 --set "output.times=[0.02]")
+particula_mpi_test(sedov_3d sedov_3d --momentum ${short} --set particles.count=10 --set time.end=0.003 --set "output.times=[0.003]")
