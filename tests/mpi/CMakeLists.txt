@@ -12,3 +12,5 @@ particula_mpi_test(sedov_2d sedov_2d --momentum ${short} --set particles.count=2
 particula_mpi_test(gresho_2d gresho_2d --momentum ${short} --set particles.count=24 --set time.end=0.02 --set "output.times=[0.02]")
 particula_mpi_test(kelvin_helmholtz_2d kelvin_helmholtz_2d --momentum ${short} --set particles.count=24 --set time.end=0.02 --set "output.times=[0.02]")
 particula_mpi_test(sedov_3d sedov_3d --momentum ${short} --set particles.count=10 --set time.end=0.003 --set "output.times=[0.003]")
+add_test(NAME mpi.rank_killed COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_rank_killed.sh" $<TARGET_FILE:particula>)
+set_tests_properties(mpi.rank_killed PROPERTIES LABELS mpi ENVIRONMENT "${mpi_env}" TIMEOUT 120)

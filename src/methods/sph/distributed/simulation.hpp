@@ -26,7 +26,8 @@ public:
     }
 
     /// The totals of rank 0 (in identifier order), on every rank; then the balance of the last
-    /// step: the largest work of a rank over the mean and the rebalances so far.
+    /// step (the largest work of a rank over the mean, the rebalances so far) and its
+    /// communication (halo particles over all particles, bytes sent, particles migrated).
     std::vector<Total> totals() const override {
         this->solver().gather();
         std::vector<Total> t = Base::totals();
@@ -37,6 +38,11 @@ public:
         const auto &s = this->solver().distributed();
         t.emplace_back("imbalance", s.imbalance());
         t.emplace_back("rebalances", Real(s.rebalances()));
+        // The communication of the last step, over all ranks.
+        const auto halo = distributed::sum_all(s.comm().halo);
+        t.emplace_back("halo_fraction", Real(halo) / Real(s.global_size()));
+        t.emplace_back("bytes_sent", Real(distributed::sum_all(s.comm().bytes_sent)));
+        t.emplace_back("migrated", Real(distributed::sum_all(s.comm().migrated)));
         return t;
     }
 
