@@ -93,8 +93,6 @@ private:
     void refresh_halo();
     /// Back to this rank's particles only, in their order.
     void drop_halo();
-    /// Particles [0, count) in the order of (key, identifier).
-    void sort_by_key(std::size_t count);
     Real global_median_h() const;
     Real global_max_h() const;
     /// Where this rank's particle k is: k, or its place among the halo.

@@ -83,12 +83,6 @@ void Solver<D, K>::migrate() {
     resize_columns(m_p, mask, kept + arrived);
     detail::unpack_all(m_p, mask, got, [&](std::size_t m) { return kept + m; });
     m_own = m_n = kept + arrived;
-    sort_by_key(m_own);
-}
-
-template <int D, class K>
-void Solver<D, K>::sort_by_key(std::size_t count) {
-    select(m_p, count, detail::key_order(m_p, count, m_box));
 }
 
 template <int D, class K>
