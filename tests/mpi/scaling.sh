@@ -27,7 +27,7 @@ if [[ $mode == timing ]]; then
     OMP_NUM_THREADS=1 mpirun --oversubscribe -np 2 "$particula" "${common[@]}" --output "$tmp/c$rep" --threads 1 >/dev/null 2>&1
     OMP_NUM_THREADS=1 mpirun --oversubscribe -np 1 "$particula" "${common[@]}" --output "$tmp/d$rep" --threads 1 >/dev/null 2>&1
     for k in a b c d; do runs[$k]+="$(per_step "$tmp/$k$rep") "; done
-    echo "repeat $rep: 1x1 ${runs[a]##* }| 1x2 ${runs[b]} | 2x1 ${runs[c]} | mpi 1x1 ${runs[d]}" | tr -s ' '
+    echo "repeat $rep (s per step, so far): 1x1 ${runs[a]}| 1x2 ${runs[b]}| 2x1 ${runs[c]}| mpirun 1x1 ${runs[d]}"
   done
   "$python" - "${runs[a]}" "${runs[b]}" "${runs[c]}" "${runs[d]}" <<'PY'
 import statistics, sys
