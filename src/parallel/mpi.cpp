@@ -1,6 +1,7 @@
 #include "particula/parallel/mpi.hpp"
 
 #include <cstdlib>
+#include <initializer_list>
 
 #ifdef PARTICULA_HAS_MPI
 #include <mpi.h>

@@ -4,6 +4,7 @@
 // totals the SPH simulation reads.  Totals are summed in identifier order, so that they do
 // not depend on the ranks either.
 #include <cstddef>
+#include <initializer_list>
 #include <span>
 #include <vector>
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <mpi.h>
 #include <omp.h>
 
 #include "distributed/columns.hpp"
