@@ -60,6 +60,7 @@ Settings read_settings(io::KeyReader &in, kernels::KernelKind &kernel) {
                                            s.limiter));
     s.sort_every = int(in.integer("sph.sort_every"));
     s.verlet_skin = in.real("sph.verlet_skin");
+    s.rebalance_imbalance = in.real("mpi.rebalance_imbalance");
     return s;
 }
 

@@ -47,17 +47,18 @@ public:
               std::vector<PairData<D>> &pair, std::size_t n)
         : m_set(set), m_p(p), m_cache(cache), m_pair(pair), m_n(n), m_image(box), m_box(box) {}
 
-    /// Forces on the real particles of the density loop's walk (all, or the active ones) from
-    /// every particle and mirror particle; h_median sizes the main grid's reach.  Returns the
+    /// Forces on the real particles of the density loop's walk (all, the active ones, or the
+    /// computed ones of a distributed run) from every particle and mirror particle; h_median
+    /// sizes the main grid's reach, h_max (0: the largest h here) the coarse grid.  Returns the
     /// smallest time-step criterion of those.
-    Real run(Real h_median, StepStats &stats) {
+    Real run(Real h_median, StepStats &stats, Real h_max = 0) {
         fill_pair_data();
         m_p.a.resize(m_n);
         m_p.de.resize(m_n);
         m_p.vsig.resize(m_n);
         m_p.lapu.resize(m_n);
         const std::size_t total = m_p.x.size();
-        const Real hmax_all = max_h(m_p, total);
+        const Real hmax_all = h_max > 0 ? h_max : max_h(m_p, total);
         // Particles with h above h_big are also put in a coarse grid of their own.
         m_h_big = std::min(hmax_all, gather_factor * h_median);
         m_big_radius = K::support * hmax_all;
