@@ -188,12 +188,13 @@ std::vector<Key> settings_keys() {
             .doc("one global step, or individual steps on power-of-two bins (hierarchical)")
             .used_when("sph.density", {"summation"}),
         Key::integer("sph.time_bins", d.time_bins, Bounds::between(1, 48))
-            .doc("individual steps: bins of block / 2^b, b = 0 .. time_bins - 1")
-            .used_when("sph.time_steps", {"individual"}),
+            .doc("individual steps: bins of block / 2^b, b = 0 .. time_bins - 1 (kept, unused, "
+                 "with global steps, so that a case can switch with one key)")
+            .used_when("sph.density", {"summation"}),
         Key::integer("sph.limiter", d.limiter, Bounds::between(0, 1 << 20))
             .doc("individual steps: largest ratio of neighbours' steps, a power of two (0: "
-                 "no limiter)")
-            .used_when("sph.time_steps", {"individual"}),
+                 "no limiter; kept, unused, with global steps)")
+            .used_when("sph.density", {"summation"}),
         Key::integer("sph.sort_every", d.sort_every, Bounds::between(0, 1000000))
             .doc("re-sort particles by cell every this many steps (0: never)"),
         Key::real("sph.verlet_skin", d.verlet_skin, Bounds::between(0, 1))

@@ -43,6 +43,9 @@ public:
     std::span<const Real> alpha() const { return m_col[5]; }
     std::span<const Real> alpha_u() const { return m_col[6]; }
 
+    /// Distributed runs step every particle together: no time-step bins to report.
+    std::vector<std::size_t> bin_counts() const { return {}; }
+
     Real total_mass() const {
         Real s = 0;
         for (Real mi : m_col[0]) s += mi;

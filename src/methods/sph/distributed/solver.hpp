@@ -215,7 +215,7 @@ Real Solver<D, K>::step(Real t_stop) {
         engine::kick_density(m_p, m_own, dt);
         set_h();
     }
-    engine::update_switches<D, K>(m_set, m_p, m_own, dt);
+    engine::update_switches<D, K>(m_set, m_p, m_own, [dt](std::size_t) { return dt; });
     check_finite();
     return dt;
 }
