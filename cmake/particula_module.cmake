@@ -1,10 +1,20 @@
 # Helpers shared by every target: warnings, sanitizers, modules and tests.
 
+# PARTICULA_SANITIZE: AddressSanitizer and UndefinedBehaviorSanitizer; every report ends the
+# program (-fno-sanitize-recover), so that a test cannot pass over one.
+# PARTICULA_WERROR: every warning of the list below is an error (the sanitizer preset, which CI
+# builds, turns it on).
+option(PARTICULA_WERROR "Treat compiler warnings as errors" OFF)
+
 function(particula_target_options target)
   target_compile_options(${target} PRIVATE
     $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wconversion -Wshadow>)
+  if(PARTICULA_WERROR)
+    target_compile_options(${target} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
+  endif()
   if(PARTICULA_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined
+                           -fno-sanitize-recover=all -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()

@@ -40,8 +40,8 @@ Real dln_lambda_ds(const Profile &P, const At &x) {
     return -P.a0 * x.dv / x.v - P.a2 + P.a1 * P.e * x.dv / (1 - P.e * x.v);
 }
 
-// log1p(eps x)/eps, and its limit x at eps = 0.
-Real log1p_ratio(Real x, Real eps) { return eps == 0 ? x : std::log1p(eps * x) / eps; }
+// log1p(e x)/e, and its limit x at e = 0.
+Real log1p_ratio(Real x, Real e) { return e == 0 ? x : std::log1p(e * x) / e; }
 
 // u/u2, rho/rho2, p/p2 at the point x (omega = 0).  Kamm & Timmes' exponents a4 and a5 carry
 // 1/denom3, denom3 = j (2 - gamma); their combination a4 l3 + a5 l4 is rewritten as
