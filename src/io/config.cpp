@@ -342,9 +342,21 @@ void Config::fail(std::string_view key, std::string_view message) const {
 
 namespace {
 
+/// An integer of the file: the parser saturates integers beyond 64 bits to the two extreme
+/// values, so both are refused.
+std::int64_t checked_integer(const Config &cfg, std::string_view key, const Value &v) {
+    const std::int64_t i = v.as_integer();
+    if (i == std::numeric_limits<std::int64_t>::max() ||
+        i == std::numeric_limits<std::int64_t>::min())
+        cfg.fail(key, fmt::format("{} is out of range: integers must lie strictly between -2^63 "
+                                  "and 2^63 - 1",
+                                  i));
+    return i;
+}
+
 Real to_real(const Config &cfg, std::string_view key, const Value &v) {
     if (v.is_floating()) return v.as_floating();
-    if (v.is_integer()) return static_cast<Real>(v.as_integer());
+    if (v.is_integer()) return static_cast<Real>(checked_integer(cfg, key, v));
     if (v.is_string()) {
         try {
             return expr::evaluate_constant(v.as_string().str);
@@ -380,13 +392,7 @@ std::int64_t Config::integer(std::string_view key, std::optional<std::int64_t> d
     }
     std::int64_t i = 0;
     if (v->is_integer()) {
-        i = v->as_integer();
-        // The parser saturates integers beyond 64 bits to these two values: refuse both.
-        if (i == std::numeric_limits<std::int64_t>::max() ||
-            i == std::numeric_limits<std::int64_t>::min())
-            fail(key, fmt::format("{} is out of range: integers must lie strictly between -2^63 "
-                                  "and 2^63 - 1",
-                                  i));
+        i = checked_integer(*this, key, *v);
     } else if (v->is_floating() && std::floor(v->as_floating()) == v->as_floating() &&
                std::abs(v->as_floating()) < 9e15)
         i = static_cast<std::int64_t>(v->as_floating());
