@@ -6,10 +6,13 @@
 #include <filesystem>
 #include <new>
 #include <stdexcept>
+#include <system_error>
 
 #include <CLI/CLI.hpp>
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <omp.h>
+#include <poll.h>
 #include <unistd.h>
 
 #include "commands.hpp"
@@ -30,6 +33,19 @@ extern "C" void on_signal(int sig) {
         [[maybe_unused]] const auto n = ::write(STDERR_FILENO, msg, sizeof msg - 1);
         ::_exit(128 + sig);
     }
+}
+
+// The reader of stdout or stderr went away (`particula run ... 2>&1 | head -1`): whatever is
+// still to be printed there goes to /dev/null, and the command stops as for SIGHUP (exit 141).
+// POLLERR marks the write end of a pipe whose reader has closed it.
+extern "C" void on_broken_pipe(int sig) {
+    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    for (const int fd : {STDOUT_FILENO, STDERR_FILENO}) {
+        pollfd p{fd, 0, 0};
+        if (null >= 0 && ::poll(&p, 1, 0) == 1 && (p.revents & POLLERR) != 0) ::dup2(null, fd);
+    }
+    if (null >= 0) ::close(null);
+    on_signal(sig);
 }
 
 void add_case_options(CLI::App *cmd, particula::cli::CaseOptions &opt, bool output = true) {
@@ -120,6 +136,7 @@ int main(int argc, char **argv) {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     std::signal(SIGHUP, on_signal); // a closed terminal: stop as for SIGTERM (exit 129)
+    std::signal(SIGPIPE, on_broken_pipe);
     if (opt.threads > 0) {
         warn_threads(opt.threads);
         omp_set_num_threads(opt.threads);
@@ -137,6 +154,11 @@ int main(int argc, char **argv) {
     } catch (const RunError &e) {
         fmt::print(stderr, "particula: the run failed: {}\n", e.what());
         return 3;
+    } catch (const IoError &e) {
+        // An output that cannot be written (a full disk, a directory made unwritable during the
+        // run): the files written before are complete, none is left half written.
+        fmt::print(stderr, "particula: error: {}\n", e.what());
+        return 4;
     } catch (const Error &e) {
         fmt::print(stderr, "particula: error: {}\n", e.what());
         return 1;
@@ -145,6 +167,11 @@ int main(int argc, char **argv) {
         // directory that cannot be listed): the input names it.
         fmt::print(stderr, "particula: error: {}: {}\n", e.path1().string(), e.code().message());
         return 2;
+    } catch (const std::system_error &e) {
+        // A message that could not be printed: its reader went away (SIGPIPE, see above).
+        if (g_interrupt.signal.load() == SIGPIPE) return 128 + SIGPIPE;
+        fmt::print(stderr, "particula: error: {}\n", e.what());
+        return 1;
     } catch (const std::bad_alloc &) {
         fmt::print(stderr, "particula: error: not enough memory for this case (make it smaller, "
                            "e.g. particles.count)\n");

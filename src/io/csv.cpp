@@ -41,13 +41,19 @@ std::string snapshot_csv(const Snapshot &s) {
     return out;
 }
 
-std::string table_csv(const Table &t) {
-    std::string out = fmt::format("{}\n", fmt::join(t.names, ","));
-    for (std::size_t r = 0; r < t.rows(); ++r) {
+std::string table_csv_rows(const Table &t, std::size_t first) {
+    std::string out;
+    for (std::size_t r = first; r < t.rows(); ++r) {
         for (std::size_t c = 0; c < t.columns.size(); ++c)
             out += fmt::format("{}{:.17g}", c ? "," : "", t.columns[c][r]);
         out += '\n';
     }
+    return out;
+}
+
+std::string table_csv(const Table &t) {
+    std::string out = fmt::format("{}\n", fmt::join(t.names, ","));
+    out += table_csv_rows(t, 0);
     return out;
 }
 

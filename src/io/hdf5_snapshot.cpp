@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 #include <hdf5.h>
@@ -249,8 +251,11 @@ void write_particles(hid_t h5, const Snapshot &s, const UnitSystem &units,
         }
 }
 
-void write_file(const std::filesystem::path &path, const std::string &file, const Snapshot &s,
-                const SnapshotInfo &info) {
+/// The bytes of the snapshot file, made in memory (HDF5's core driver, no backing store): the
+/// library never writes to the disk itself, so a full disk or an unwritable directory is met
+/// by the plain write of these bytes, and leaves no half-closed file in the library (which
+/// HDF5 tried to close again at exit, and crashed).
+std::vector<char> file_image(const std::string &file, const Snapshot &s, const SnapshotInfo &info) {
     if (s.ids.size() != s.size() || (!s.velocities.empty() && s.velocities.size() != s.size()))
         throw IoError(file + ": snapshot columns have different lengths");
     for (const auto &f : s.fields)
@@ -258,12 +263,20 @@ void write_file(const std::filesystem::path &path, const std::string &file, cons
             throw IoError(fmt::format("{}: field {} has {} values for {} particles", file,
                                       f.hdf5_name, f.values.size(), s.size()));
 
-    Handle h5(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, file + ": file access property list");
+    check(H5Pset_fapl_core(fapl, std::size_t(1) << 20, 0), file + ": in-memory file");
+    Handle h5(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose,
               file + ": cannot create the file");
     write_header(h5, s, info, file);
     write_metadata(h5, s, info, file);
     write_particles(h5, s, info.units, file);
     check(H5Fflush(h5, H5F_SCOPE_GLOBAL), file + ": flush failed");
+    const ssize_t size = H5Fget_file_image(h5, nullptr, 0);
+    if (size <= 0) throw IoError(file + ": cannot take the file image");
+    std::vector<char> image(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(h5, image.data(), image.size()) != size)
+        throw IoError(file + ": cannot take the file image");
+    return image;
 }
 
 template <class T>
@@ -367,9 +380,12 @@ void read_particles(hid_t part, const std::string &file, Snapshot &s) {
 
 void write_snapshot_hdf5(const std::filesystem::path &file, const Snapshot &s,
                          const SnapshotInfo &info) {
-    QuietErrors quiet;
-    write_atomically(
-        file, [&](const std::filesystem::path &tmp) { write_file(tmp, file.string(), s, info); });
+    std::vector<char> image;
+    {
+        QuietErrors quiet;
+        image = file_image(file.string(), s, info);
+    }
+    write_text_atomically(file, std::string_view(image.data(), image.size()));
 }
 
 Snapshot read_snapshot_hdf5(const std::filesystem::path &path) {

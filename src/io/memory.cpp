@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "particula/core/error.hpp"
+#include "particula/io/config.hpp"
 
 namespace particula::io {
 
@@ -28,6 +29,16 @@ void check_memory(std::string_view what, double count, double bytes_each, std::s
     throw InputError(fmt::format("{} would hold {:.3g} particles, about {:.3g} GB at {:.0f} bytes "
                                  "each, more than the {:.3g} GB of memory available: {}",
                                  what, count, need / 1e9, bytes_each, have / 1e9, remedy));
+}
+
+void check_count_memory(Config &cfg, std::string_view key, double bytes_each) {
+    if (!cfg.has(key)) return;
+    const double count = double(cfg.integer(key)); // the method checks its own bounds
+    try {
+        check_memory("the run", count, bytes_each, fmt::format("make {} smaller", key));
+    } catch (const InputError &e) {
+        cfg.fail(key, e.what());
+    }
 }
 
 } // namespace particula::io

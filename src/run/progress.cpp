@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <system_error>
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -45,6 +46,15 @@ void Progress::draw(Real t, std::size_t steps, bool final) {
         frac > 0 && !final ? format_duration(elapsed * (1 - frac) / frac) : std::string("-");
     const std::string status = fmt::format("t = {:.6g} / {:.6g}  step {}  elapsed {}  ETA {}", t,
                                            m_t1, steps, format_duration(elapsed), eta);
+    try {
+        print(frac, status, final);
+    } catch (const std::system_error &) {
+        // stderr is gone (a closed pipe): the run goes on, and a progress line is not worth
+        // stopping it for.
+    }
+}
+
+void Progress::print(double frac, const std::string &status, bool final) const {
     if (m_tty) {
         constexpr int width = 30;
         const int filled = int(frac * width);

@@ -1,8 +1,10 @@
 #include "particula/run/run_directory.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <ctime>
+#include <string_view>
 #include <system_error>
 
 #include <fcntl.h>
@@ -56,12 +58,47 @@ std::string now_iso() {
     return buf;
 }
 
-/// Files a run writes beside case.toml and run.json: every snapshot writer names its files
-/// snapshot*, curves are exact_* and interpolant_*, plots plot_*.
-bool is_run_output(const std::string &name) {
-    for (const char *prefix : {"snapshot", "exact_", "interpolant_", "plot_"})
-        if (name.rfind(prefix, 0) == 0) return true;
-    return name == "diagnostics.csv";
+/// `name` is `prefix` + four or more digits + `suffix` (snapshot_0012.h5).
+bool numbered(std::string_view name, std::string_view prefix, std::string_view suffix) {
+    if (name.size() < prefix.size() + 4 + suffix.size() || !name.starts_with(prefix) ||
+        !name.ends_with(suffix))
+        return false;
+    const auto digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    return std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+/// The files a run writes beside case.toml and run.json, by their exact names (a user's own
+/// files, such as snapshot_notes.txt, are none of them): snapshot_NNNN.h5/.csv/.vtu,
+/// snapshots.pvd, the curves exact_NNNN.csv and interpolant_NNNN.csv, plot_NNNN.png and
+/// diagnostics.csv.
+bool is_run_output(std::string_view name) {
+    for (const char *suffix : {".h5", ".csv", ".vtu"})
+        if (numbered(name, "snapshot_", suffix)) return true;
+    return numbered(name, "exact_", ".csv") || numbered(name, "interpolant_", ".csv") ||
+           numbered(name, "plot_", ".png") || name == "snapshots.pvd" || name == "diagnostics.csv";
+}
+
+/// A temporary left by a process that was killed while writing `.NAME.tmpPID` (see
+/// io/atomic_file.hpp), for one of the files of a run.
+bool is_stale_temporary(std::string_view name) {
+    const auto mark = name.rfind(".tmp");
+    if (!name.starts_with('.') || mark == std::string_view::npos || mark + 4 == name.size())
+        return false;
+    const auto pid = name.substr(mark + 4);
+    if (!std::all_of(pid.begin(), pid.end(), [](char c) { return c >= '0' && c <= '9'; }))
+        return false;
+    const auto target = name.substr(1, mark - 1);
+    return is_run_output(target) || target == "run.json" || target == "case.toml";
+}
+
+/// Removes a previous run's outputs and the temporaries of a killed one (the directory lock
+/// is held, so no other run is writing them).
+void remove_previous_outputs(const fs::path &dir) {
+    for (const auto &entry : fs::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        if (entry.is_regular_file() && (is_run_output(name) || is_stale_temporary(name)))
+            fs::remove(entry.path());
+    }
 }
 
 } // namespace
@@ -98,11 +135,8 @@ RunDirectory::RunDirectory(fs::path dir, std::string case_name, std::string meth
                             version(),         git_revision(),       compiler(),
                             std::move(units)},
       m_threads(threads), m_started(now_iso()) {
-    // A previous run's outputs would mix with this one's: remove them (only in a run directory).
-    if (fs::exists(m_dir / "run.json"))
-        for (const auto &entry : fs::directory_iterator(m_dir))
-            if (entry.is_regular_file() && is_run_output(entry.path().filename().string()))
-                fs::remove(entry.path());
+    // A previous run's outputs would mix with this one's (with or without its run.json).
+    remove_previous_outputs(m_dir);
     io::write_text_atomically(m_dir / "case.toml", m_info.resolved_case);
     for (const io::WriterFactory make : writers) m_writers.push_back(make(m_dir, m_info));
 }
@@ -111,6 +145,17 @@ void RunDirectory::write_snapshot(std::size_t index, Snapshot s, std::size_t ste
     s.step = step;
     for (const auto &writer : m_writers) writer->write(index, s);
     m_snapshots.emplace_back(index, s.time);
+    // While the run goes on, run.json lists the snapshots written so far, so that a run killed
+    // outright still says what it left; a run of many small outputs rewrites it at most twice
+    // a second after its first 100 snapshots.
+    if (m_status.status != "running") return;
+    const auto now = std::chrono::steady_clock::now();
+    if (m_snapshots.size() > 100 && now - m_json_written < std::chrono::milliseconds(500)) return;
+    m_status.time = s.time;
+    m_status.steps = step;
+    m_status.particles = s.size();
+    m_status.wall_seconds = std::chrono::duration<double>(now - m_clock).count();
+    write_run_json(m_status);
 }
 
 void RunDirectory::finish_snapshots() {
@@ -128,14 +173,28 @@ void RunDirectory::add_diagnostics(Real time, std::size_t step, Real dt, std::si
     std::vector<Real> row = {time, Real(step), dt, Real(particles)};
     for (const auto &t : totals) row.push_back(t.second);
     row.push_back(wall);
-    if (row.size() == m_diagnostics.names.size()) m_diagnostics.add_row(row);
+    if (row.size() != m_diagnostics.names.size()) return;
+    m_diagnostics.add_row(row);
+    // Each row reaches the file as it is taken, so that a run killed between two outputs keeps
+    // its rows: appended whole to the file the last output wrote (or the file written anew).
+    if (m_rows_on_disk == 0) {
+        flush_diagnostics();
+    } else {
+        io::append_text(m_dir / "diagnostics.csv",
+                        io::table_csv_rows(m_diagnostics, m_rows_on_disk));
+        m_rows_on_disk = m_diagnostics.rows();
+    }
 }
 
 void RunDirectory::flush_diagnostics() {
-    if (!m_diagnostics.names.empty()) io::write_table_csv(m_dir / "diagnostics.csv", m_diagnostics);
+    if (m_diagnostics.names.empty()) return;
+    io::write_table_csv(m_dir / "diagnostics.csv", m_diagnostics);
+    m_rows_on_disk = m_diagnostics.rows();
 }
 
 void RunDirectory::write_run_json(const RunStatus &st) {
+    m_status = st;
+    m_json_written = std::chrono::steady_clock::now();
     std::string snaps;
     for (const auto &[i, t] : m_snapshots)
         snaps +=

@@ -12,6 +12,7 @@
 #include "particula/io/csv.hpp"
 #include "particula/io/hdf5_snapshot.hpp"
 #include "particula/io/keys.hpp"
+#include "particula/io/memory.hpp"
 #include "particula/io/vtk.hpp"
 #include "particula/run/progress.hpp"
 #include "particula/run/registry.hpp"
@@ -30,6 +31,9 @@ PreparedRun prepare(io::Config config) {
     run.method = keys.choice("method", names);
     run.description = keys.string("description");
     run.t_end = keys.real("time.end");
+    // A count too large for the machine is refused before the method allocates: about 1 KB a
+    // particle (see docs/reliability.md); SPH sizes its lattice itself, derived counts included.
+    if (run.method != "sph") io::check_count_memory(cfg, "particles.count", 1024);
     try {
         run.sim = find_method(run.method).make(cfg);
     } catch (const RunError &e) {
@@ -198,7 +202,11 @@ RunSummary execute(PreparedRun &run, const RunOptions &options) {
             status.steps = summary.steps;
             status.wall_seconds = wall();
             status.time = sim.time();
-            dir->write_run_json(status);
+            try {
+                dir->write_run_json(status);
+            } catch (const Error &) {
+                // A full disk: the error to report is the first one.
+            }
         }
         progress.finish(sim.time(), summary.steps);
         throw;

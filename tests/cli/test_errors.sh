@@ -62,6 +62,8 @@ expect_input_error "verify without an exact solution, before running" "no exact 
 # Sizes and limits refused before anything runs.
 expect_input_error "integer beyond int64" "out of range" run $case "${o[@]}" \
   --set particles.count=9223372036854775808
+expect_input_error "integer beyond int64 for a real key" "out of range" run $case "${o[@]}" \
+  --set time.end=9223372036854775808
 python3 -c "print('method = ' + '[' * 5000 + ']' * 5000)" >"$tmp/deep.toml"
 expect_input_error "arrays nested 5000 deep" "nested deeper than 64 levels" run "$tmp/deep.toml" "${o[@]}"
 expect_input_error "inline tables nested 3000 deep in --set" "nested deeper than 64 levels" \
@@ -84,6 +86,12 @@ expect_input_error "sod_3d right density 1e300" "sph: the initial lattice would 
   run sod_3d "${o[@]}" --set initial.right.rho=1e300
 expect_input_error "sod_3d left density 1e-300" "particles.count smaller" \
   run sod_3d "${o[@]}" --set initial.left.rho=1e-300
+# Every method checks its particle count against the memory available before allocating.
+for spec in continuity_sine:1000000000000 burgers_sine:1000000000 buckley_leverett_fv:1000000000 \
+  dam_break_dry:100000000; do
+  expect_input_error "${spec%%:*} with ${spec#*:} particles" "make particles.count smaller" \
+    run "${spec%%:*}" "${o[@]}" --set "particles.count=${spec#*:}"
+done
 expect_input_error "a case that cannot start (both pressures 0)" "the case cannot start" \
   run sod "${o[@]}" --set initial.left.p=0 --set initial.right.p=0
 expect_input_error "a negative density" "initial.rho" run $case "${o[@]}" --set 'initial.rho="-1"'

@@ -15,4 +15,8 @@ void write_atomically(const std::filesystem::path &target,
 /// Write a text file atomically.
 void write_text_atomically(const std::filesystem::path &target, std::string_view text);
 
+/// Append `text` to the existing file `target` whole or not at all: after a failed write (a
+/// full disk) the file is cut back to its former length and IoError is thrown.
+void append_text(const std::filesystem::path &target, std::string_view text);
+
 } // namespace particula::io

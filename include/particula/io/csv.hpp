@@ -15,6 +15,8 @@ namespace particula::io {
 /// (the names come from the descriptors in core/fields.hpp).
 std::string snapshot_csv(const Snapshot &s);
 std::string table_csv(const Table &t);
+/// The rows of `t` from row `first` on, in the format of table_csv (no header).
+std::string table_csv_rows(const Table &t, std::size_t first);
 
 void write_snapshot_csv(const std::filesystem::path &file, const Snapshot &s);
 void write_table_csv(const std::filesystem::path &file, const Table &t);

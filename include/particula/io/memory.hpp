@@ -15,4 +15,8 @@ std::uint64_t available_memory();
 /// available: <remedy>".
 void check_memory(std::string_view what, double count, double bytes_each, std::string_view remedy);
 
+class Config;
+/// check_memory for the count the case gives as `key` (if it gives one), refused under that key.
+void check_count_memory(Config &cfg, std::string_view key, double bytes_each);
+
 } // namespace particula::io

@@ -18,6 +18,7 @@ public:
 
 private:
     void draw(Real t, std::size_t steps, bool final);
+    void print(double frac, const std::string &status, bool final) const;
 
     std::string m_label;
     Real m_t0, m_t1;

@@ -2,6 +2,7 @@
 // The files of a run directory: case.toml, diagnostics.csv, run.json, and whatever its snapshot
 // writers write (snapshot_NNNN.h5, .csv, .vtu and snapshots.pvd, <curve>_NNNN.csv: see
 // io/snapshot_writer.hpp).  Every file is written atomically.
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -52,8 +53,10 @@ public:
     void write_snapshot(std::size_t index, Snapshot s, std::size_t step);
     /// After the last snapshot: lets every writer complete its files.
     void finish_snapshots();
+    /// One row of diagnostics.csv, added to the file at once (appended whole).
     void add_diagnostics(Real time, std::size_t step, Real dt, std::size_t particles,
                          const std::vector<Total> &totals, double wall);
+    /// Rewrites diagnostics.csv with every row (atomically).
     void flush_diagnostics();
     void write_run_json(const RunStatus &status);
 
@@ -66,6 +69,10 @@ private:
     Table m_diagnostics;
     std::vector<std::pair<std::size_t, Real>> m_snapshots;
     std::string m_started;
+    std::chrono::steady_clock::time_point m_clock = std::chrono::steady_clock::now();
+    RunStatus m_status;                                   ///< as run.json last said
+    std::chrono::steady_clock::time_point m_json_written; ///< when run.json was last written
+    std::size_t m_rows_on_disk = 0;                       ///< diagnostics rows in the file
 };
 
 } // namespace particula::run
