@@ -94,7 +94,7 @@ TEST(ScalarHopfPiecewiseLinear, RampIntoAJump) {
 TEST(ScalarHopfPiecewiseLinear, RiemannDataAgreeWithTheRiemannSolution) {
     // Shocks and fans of the quadratic fluxes, convex (Burgers) and concave (traffic).
     for (const Flux &f : {Flux::burgers(), Flux::traffic()}) {
-        for (const auto [ul, ur] : {std::pair<Real, Real>{1, 0}, {0, 1}, {0.2, 0.9}}) {
+        for (const auto &[ul, ur] : {std::pair<Real, Real>{1, 0}, {0, 1}, {0.2, 0.9}}) {
             const ScalarHopf h =
                 ScalarHopf::piecewise_linear(f, {{-1, ul}, {0, ul}, {0, ur}, {1, ur}}, false);
             const particula::exact::ScalarRiemann r(f, ul, ur, 0);
@@ -103,7 +103,9 @@ TEST(ScalarHopfPiecewiseLinear, RiemannDataAgreeWithTheRiemannSolution) {
                 EXPECT_NEAR(h.value(x, t), r.value(x, t), 4e-16) << f.name() << " " << x;
             const auto s = h.shocks(t, -1, 1);
             ASSERT_EQ(s.size(), r.shocks(t).size());
-            if (!s.empty()) EXPECT_NEAR(s[0], r.shocks(t)[0], 1e-15);
+            if (!s.empty()) {
+                EXPECT_NEAR(s[0], r.shocks(t)[0], 1e-15);
+            }
         }
     }
 }
