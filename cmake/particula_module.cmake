@@ -11,6 +11,13 @@ function(particula_target_options target)
     $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wconversion -Wshadow>)
   if(PARTICULA_WERROR)
     target_compile_options(${target} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Werror>)
+    if(PARTICULA_SANITIZE)
+      # GCC's -Wmaybe-uninitialized guesses from the optimised code, which the sanitizers'
+      # instrumentation changes: under them it flags libstdc++'s own <regex> (std::function in
+      # its NFA states).  It stays a warning there, not an error.
+      target_compile_options(${target} PRIVATE
+        $<$<COMPILE_LANGUAGE:CXX>:-Wno-error=maybe-uninitialized>)
+    endif()
   endif()
   if(PARTICULA_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined
