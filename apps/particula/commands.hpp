@@ -39,6 +39,9 @@ struct Interrupt {
 int cmd_list();
 /// Returns 128 + the signal when interrupted (130 for SIGINT, 143 for SIGTERM).
 int cmd_run(const CaseOptions &opt, bool plot, Interrupt &interrupt);
+/// Continues the run in `run_dir` from its newest valid checkpoint (opt: --set time.end=...,
+/// --threads); returns as cmd_run.
+int cmd_resume(const std::string &run_dir, const CaseOptions &opt, Interrupt &interrupt);
 int cmd_verify(const CaseOptions &opt);
 int cmd_convergence(const CaseOptions &opt, int levels);
 int cmd_plot(const std::string &run_dir);

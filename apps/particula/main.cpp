@@ -87,6 +87,16 @@ int main(int argc, char **argv) {
     auto *run_cmd = app.add_subcommand("run", "run a case and write its run directory");
     add_case_options(run_cmd, opt);
     run_cmd->add_flag("--plot", plot, "plot the snapshots against the exact solution at the end");
+    auto *resume_cmd = app.add_subcommand(
+        "resume", "continue a run from its newest valid checkpoint (bit for bit the same run)");
+    resume_cmd->add_option("run_dir", run_dir, "run directory")->required();
+    resume_cmd
+        ->add_option("--set", opt.overrides,
+                     "time.end=T: extend the run (no other key of its case may change)")
+        ->type_name("KEY=VALUE")
+        ->take_all();
+    resume_cmd->add_option("--threads,-j", opt.threads, "OpenMP threads (default: all cores)")
+        ->check(CLI::Range(1, 4096));
     auto *verify_cmd =
         app.add_subcommand("verify", "run a case and print its errors against the exact solution");
     add_case_options(verify_cmd, opt);
@@ -127,6 +137,7 @@ int main(int argc, char **argv) {
     try {
         if (app.got_subcommand("list")) return cli::cmd_list();
         if (app.got_subcommand(run_cmd)) return cli::cmd_run(opt, plot, g_interrupt);
+        if (app.got_subcommand(resume_cmd)) return cli::cmd_resume(run_dir, opt, g_interrupt);
         if (app.got_subcommand(verify_cmd)) return cli::cmd_verify(opt);
         if (app.got_subcommand(conv_cmd)) return cli::cmd_convergence(opt, levels);
         if (app.got_subcommand(plot_cmd)) return cli::cmd_plot(run_dir);

@@ -33,6 +33,10 @@ const KeyTable &driver_keys() {
                 .example_value(Real(0.05))
                 .doc("an output every this much time; not with output.times"),
             Key::boolean("output.initial", true).doc("write the initial state as output 0"),
+            Key::string("output.checkpoint_every", "none")
+                .doc("a checkpoint every this much simulated time (\"0.5\"), steps (\"100 "
+                     "steps\") or wall-clock time (\"30 min\", \"90 s\", \"2 h\"); \"none\": "
+                     "only at a signal, a failure and the end"),
             Key::integer("output.diagnostics_every", 0, Bounds::non_negative())
                 .doc("a diagnostics row every this many steps (0: at outputs only)"),
             Key::boolean("output.csv", std::nullopt)

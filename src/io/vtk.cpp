@@ -98,6 +98,11 @@ public:
         m_entries.emplace_back(s.time, name);
         write_pvd(m_dir / "snapshots.pvd", m_entries);
     }
+    void resume(const std::vector<std::pair<std::size_t, Real>> &written) override {
+        m_entries.clear();
+        for (const auto &[index, time] : written)
+            m_entries.emplace_back(time, snapshot_stem(index) + ".vtu");
+    }
 
 private:
     std::filesystem::path m_dir;

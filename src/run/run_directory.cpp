@@ -59,9 +59,17 @@ std::string now_iso() {
 /// Files a run writes beside case.toml and run.json: every snapshot writer names its files
 /// snapshot*, curves are exact_* and interpolant_*, plots plot_*.
 bool is_run_output(const std::string &name) {
-    for (const char *prefix : {"snapshot", "exact_", "interpolant_", "plot_"})
+    for (const char *prefix : {"snapshot", "exact_", "interpolant_", "plot_", "checkpoint_"})
         if (name.rfind(prefix, 0) == 0) return true;
     return name == "diagnostics.csv";
+}
+
+/// A file being written under a temporary name (io/atomic_file.cpp: ".NAME.tmpPID").
+bool is_temporary(const std::string &name) {
+    const auto tmp = name.rfind(".tmp");
+    if (name.size() < 2 || name[0] != '.' || tmp == std::string::npos || tmp + 4 == name.size())
+        return false;
+    return name.find_first_not_of("0123456789", tmp + 4) == std::string::npos;
 }
 
 } // namespace
@@ -92,19 +100,30 @@ DirectoryLock::~DirectoryLock() {
 
 RunDirectory::RunDirectory(fs::path dir, std::string case_name, std::string method,
                            std::string resolved_case, int threads,
-                           const std::vector<io::WriterFactory> &writers, io::UnitSystem units)
+                           const std::vector<io::WriterFactory> &writers, io::UnitSystem units,
+                           const DriverState *resume)
     : m_dir(std::move(dir)),
       m_lock(m_dir), m_info{std::move(method), std::move(case_name), std::move(resolved_case),
                             version(),         git_revision(),       compiler(),
                             std::move(units)},
       m_threads(threads), m_started(now_iso()) {
-    // A previous run's outputs would mix with this one's: remove them (only in a run directory).
-    if (fs::exists(m_dir / "run.json"))
-        for (const auto &entry : fs::directory_iterator(m_dir))
-            if (entry.is_regular_file() && is_run_output(entry.path().filename().string()))
-                fs::remove(entry.path());
+    // A previous run's outputs would mix with this one's: remove them (only in a run directory),
+    // unless this run continues it.  Temporary files of a killed run are never complete.
+    const bool fresh = resume == nullptr && fs::exists(m_dir / "run.json");
+    for (const auto &entry : fs::directory_iterator(m_dir)) {
+        const std::string name = entry.path().filename().string();
+        if (entry.is_regular_file() && (is_temporary(name) || (fresh && is_run_output(name))))
+            fs::remove(entry.path());
+    }
     io::write_text_atomically(m_dir / "case.toml", m_info.resolved_case);
     for (const io::WriterFactory make : writers) m_writers.push_back(make(m_dir, m_info));
+    if (resume) restore(*resume);
+}
+
+void RunDirectory::restore(const DriverState &state) {
+    m_diagnostics = state.diagnostics;
+    m_snapshots = state.snapshots;
+    for (const auto &writer : m_writers) writer->resume(m_snapshots);
 }
 
 void RunDirectory::write_snapshot(std::size_t index, Snapshot s, std::size_t step) {

@@ -1,21 +1,16 @@
 #include "particula/run/runner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fstream>
-#include <optional>
 
 #include <fmt/format.h>
-#include <omp.h>
 
 #include "particula/io/csv.hpp"
 #include "particula/io/hdf5_snapshot.hpp"
 #include "particula/io/keys.hpp"
 #include "particula/io/vtk.hpp"
-#include "particula/run/progress.hpp"
 #include "particula/run/registry.hpp"
-#include "particula/run/run_directory.hpp"
 
 namespace particula::run {
 
@@ -67,6 +62,11 @@ PreparedRun prepare(io::Config config) {
         times.back() = run.t_end;
     run.output_times = times;
     run.output_initial = keys.boolean("output.initial");
+    try {
+        run.checkpoint_every = parse_checkpoint_every(keys.string("output.checkpoint_every"));
+    } catch (const InputError &e) {
+        cfg.fail("output.checkpoint_every", e.what());
+    }
     run.diagnostics_every = keys.integer("output.diagnostics_every");
     try {
         run.units = io::make_unit_system(keys.choice("units.length"), keys.choice("units.mass"),
@@ -96,127 +96,6 @@ void check_output_dir(const fs::path &dir) {
                 fmt::format("--output {}: the output directory is not writable", dir.string()));
     }
     fs::remove(probe, ec);
-}
-
-namespace {
-
-void check_totals(const std::vector<Total> &totals, Real t, std::size_t step) {
-    for (const auto &[name, value] : totals)
-        if (!std::isfinite(value))
-            throw RunError(
-                fmt::format("total {} is {} at step {}, t = {:.17g}", name, value, step, t));
-}
-
-/// The output snapshot `index`, taken once, to the callback and the run directory (either may
-/// be absent).
-void hand_out_snapshot(const Simulation &sim, std::size_t index, std::size_t steps,
-                       const RunOptions &options, std::optional<RunDirectory> &dir) {
-    if (!options.on_snapshot && !dir) return;
-    Snapshot s = sim.snapshot();
-    s.step = steps;
-    if (options.on_snapshot) options.on_snapshot(index, s);
-    if (dir) dir->write_snapshot(index, std::move(s), steps);
-}
-
-} // namespace
-
-RunSummary execute(PreparedRun &run, const RunOptions &options) {
-    Simulation &sim = *run.sim;
-    const auto start = std::chrono::steady_clock::now();
-    auto wall = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    };
-    const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-    std::optional<RunDirectory> dir;
-    if (!options.output_dir.empty())
-        dir.emplace(options.output_dir, run.config.name(), run.method, run.config.resolved_toml(),
-                    threads, run.writers, run.units);
-
-    RunSummary summary;
-    RunStatus status{"running", "", 0, sim.particle_count(), 0, sim.time()};
-    if (dir) dir->write_run_json(status);
-
-    std::size_t index = 0;
-    Real last_dt = 0;
-    auto output = [&] {
-        OutputRecord rec{index, sim.time(), summary.steps, sim.totals(), sim.errors()};
-        check_totals(rec.totals, sim.time(), summary.steps);
-        hand_out_snapshot(sim, index, summary.steps, options, dir);
-        if (dir) {
-            dir->add_diagnostics(sim.time(), summary.steps, last_dt, sim.particle_count(),
-                                 rec.totals, wall());
-            dir->flush_diagnostics();
-        }
-        summary.outputs.push_back(std::move(rec));
-        ++index;
-    };
-
-    Progress progress(run.config.name(), sim.time(), run.t_end, options.progress);
-    try {
-        if (run.output_initial)
-            output();
-        else
-            ++index;
-        for (const Real target : run.output_times) {
-            while (sim.time() < target) {
-                if (options.stop && options.stop->load()) {
-                    summary.interrupted = true;
-                    break;
-                }
-                const Real before = sim.time();
-                last_dt = sim.step(target);
-                ++summary.steps;
-                if (!(sim.time() > before))
-                    throw RunError(
-                        fmt::format("the method made no progress at step {}, t = {:.17g}",
-                                    summary.steps, before));
-                if (dir && run.diagnostics_every > 0 &&
-                    summary.steps % std::size_t(run.diagnostics_every) == 0 &&
-                    sim.time() < target) {
-                    auto totals = sim.totals();
-                    check_totals(totals, sim.time(), summary.steps);
-                    dir->add_diagnostics(sim.time(), summary.steps, last_dt, sim.particle_count(),
-                                         totals, wall());
-                }
-                progress.update(sim.time(), summary.steps);
-            }
-            if (summary.interrupted) break;
-            output();
-        }
-        if (summary.interrupted) output(); // the state reached, so that nothing is lost
-    } catch (const Error &e) {
-        status.status = "failed";
-        status.error = e.what();
-        if (dir) {
-            try {
-                dir->write_snapshot(index, sim.snapshot(), summary.steps);
-                dir->finish_snapshots();
-                dir->flush_diagnostics();
-            } catch (const Error &) {
-                // The state itself may be unwritable; run.json still says what happened.
-            }
-            status.steps = summary.steps;
-            status.wall_seconds = wall();
-            status.time = sim.time();
-            dir->write_run_json(status);
-        }
-        progress.finish(sim.time(), summary.steps);
-        throw;
-    }
-    progress.finish(sim.time(), summary.steps);
-    summary.wall_seconds = wall();
-    summary.particles = sim.particle_count();
-    if (dir) {
-        status.status = summary.interrupted ? "interrupted" : "completed";
-        status.steps = summary.steps;
-        status.particles = summary.particles;
-        status.wall_seconds = summary.wall_seconds;
-        status.time = sim.time();
-        dir->finish_snapshots();
-        dir->flush_diagnostics();
-        dir->write_run_json(status);
-    }
-    return summary;
 }
 
 } // namespace particula::run

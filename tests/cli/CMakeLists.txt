@@ -22,3 +22,19 @@ foreach(case_file IN LISTS particula_cases)
 endforeach()
 add_test(NAME cli.signals COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_signals.sh" $<TARGET_FILE:particula>)
 set_tests_properties(cli.signals PROPERTIES LABELS unit TIMEOUT 300)
+# Checkpoints and resume: kill -9 at 20 random moments per method family, each followed by
+# `particula resume`, and the outputs compared with an uninterrupted run; 200 in the slow test.
+set(particula_restart_families characteristics conservation_law finite_volume shallow_water
+    shallow_water_mls sph_1d sph_2d)
+foreach(family IN LISTS particula_restart_families)
+    add_test(NAME cli.kill_resume.${family}
+             COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_kill_resume.sh"
+                     $<TARGET_FILE:particula> ${family} 20)
+    set_tests_properties(cli.kill_resume.${family} PROPERTIES LABELS unit TIMEOUT 300)
+    add_test(NAME cli.kill_resume_long.${family}
+             COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_kill_resume.sh"
+                     $<TARGET_FILE:particula> ${family} 200)
+    set_tests_properties(cli.kill_resume_long.${family} PROPERTIES LABELS slow TIMEOUT 3000)
+endforeach()
+add_test(NAME cli.resume COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_resume.sh" $<TARGET_FILE:particula>)
+set_tests_properties(cli.resume PROPERTIES LABELS unit TIMEOUT 300)

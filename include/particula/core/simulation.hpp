@@ -5,11 +5,17 @@
 #include <utility>
 #include <vector>
 
+#include "particula/core/error.hpp"
 #include "particula/core/fields.hpp"
 #include "particula/core/snapshot.hpp"
 #include "particula/core/types.hpp"
 
 namespace particula {
+
+namespace io {
+class StateWriter;
+class StateReader;
+} // namespace io
 
 /// Error norms of one field against its exact solution at the current time.  Each method
 /// documents its norm (for particle methods: sums weighted by the particle's share of the
@@ -60,6 +66,16 @@ public:
     /// The particles' state in place (for programs that change it between steps, such as the
     /// Python module); empty where a method offers no views (snapshot() is then the copy).
     virtual std::vector<StateView> state_views() { return {}; }
+
+    /// Checkpoints: writes everything that determines the method's future, bit for bit (the
+    /// parts that follow from the case, such as fluxes and settings, are rebuilt from it);
+    /// false where the method writes no checkpoints.
+    virtual bool save_state(io::StateWriter &) const { return false; }
+    /// Restores a state written by save_state into a simulation built from the same case, so
+    /// that the following steps are those the saved simulation would have taken.
+    virtual void load_state(io::StateReader &) {
+        throw InputError("this method cannot continue from a checkpoint");
+    }
 };
 
 } // namespace particula

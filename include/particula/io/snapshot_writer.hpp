@@ -8,6 +8,8 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "particula/core/snapshot.hpp"
 #include "particula/io/units.hpp"
@@ -33,6 +35,9 @@ public:
     virtual void write(std::size_t index, const Snapshot &s) = 0;
     /// After the last snapshot, whether the run completed, was interrupted or failed.
     virtual void finish() {}
+    /// A run continued from a checkpoint: the outputs (index, time) its earlier processes
+    /// wrote, for a format that lists them (the files themselves are already there).
+    virtual void resume(const std::vector<std::pair<std::size_t, Real>> & /*written*/) {}
 };
 
 /// Makes the writer of one format for the run directory `dir`.

@@ -11,6 +11,7 @@
 #include "particula/core/simulation.hpp"
 #include "particula/core/table.hpp"
 #include "particula/io/snapshot_writer.hpp"
+#include "particula/run/checkpoint.hpp"
 
 namespace particula::run {
 
@@ -40,11 +41,14 @@ private:
 class RunDirectory {
 public:
     /// Creates `dir`, locks it against a second run (InputError if another run holds it),
-    /// removes a previous run's outputs there and writes case.toml; `writers` make the snapshot
-    /// writers of the run.
+    /// removes a previous run's outputs there (and temporary files left by a killed run) and
+    /// writes case.toml; `writers` make the snapshot writers of the run.  With `resume`, a run
+    /// continued from a checkpoint: the outputs stay, and the diagnostics rows and the list of
+    /// snapshots are the checkpoint's.
     RunDirectory(std::filesystem::path dir, std::string case_name, std::string method,
                  std::string resolved_case, int threads,
-                 const std::vector<io::WriterFactory> &writers, io::UnitSystem units = {});
+                 const std::vector<io::WriterFactory> &writers, io::UnitSystem units = {},
+                 const DriverState *resume = nullptr);
 
     const std::filesystem::path &path() const { return m_dir; }
 
@@ -56,6 +60,13 @@ public:
                          const std::vector<Total> &totals, double wall);
     void flush_diagnostics();
     void write_run_json(const RunStatus &status);
+
+    /// What a checkpoint keeps of the directory: the diagnostics rows and the outputs written.
+    const Table &diagnostics() const { return m_diagnostics; }
+    const std::vector<std::pair<std::size_t, Real>> &snapshots() const { return m_snapshots; }
+    const io::SnapshotInfo &info() const { return m_info; }
+    /// Back to the diagnostics rows and outputs of an earlier state of this run.
+    void restore(const DriverState &state);
 
 private:
     std::filesystem::path m_dir;

@@ -12,6 +12,7 @@
 #include "particula/io/config.hpp"
 #include "particula/io/snapshot_writer.hpp"
 #include "particula/io/units.hpp"
+#include "particula/run/checkpoint.hpp"
 
 namespace particula::run {
 
@@ -27,6 +28,7 @@ struct PreparedRun {
     bool output_initial = true;
     std::int64_t diagnostics_every = 0; ///< 0: a diagnostics row at output times only
     io::UnitSystem units{};             ///< [units]: recorded in the snapshots
+    CheckpointEvery checkpoint_every{}; ///< output.checkpoint_every
     /// The formats of the run directory (see io/snapshot_writer.hpp), chosen by prepare().
     std::vector<io::WriterFactory> writers{};
 };
@@ -43,6 +45,9 @@ struct RunOptions {
     /// Called with every output snapshot (index, snapshot with its step set), whether or not a
     /// run directory is written: a program that keeps the snapshots in memory.
     std::function<void(std::size_t, const Snapshot &)> on_snapshot{};
+    /// Continue a run from a checkpoint: its driver state (the method's is loaded already,
+    /// see resume.hpp).  The run directory's outputs are kept.
+    const DriverState *resume = nullptr;
 };
 
 struct OutputRecord {
@@ -61,8 +66,10 @@ struct RunSummary {
     std::vector<OutputRecord> outputs;
 };
 
-/// Run to the end; writes the run directory if options.output_dir is set.  A RunError from the
-/// method is rethrown after a last snapshot and run.json (status "failed") have been written.
+/// Run to the end; writes the run directory if options.output_dir is set, with checkpoints
+/// (checkpoint.hpp) every run.checkpoint_every, at a stop request and at the end.  A RunError
+/// from the method is rethrown after the last finite state (as the next snapshot and a
+/// checkpoint) and run.json (status "failed") have been written.
 RunSummary execute(PreparedRun &run, const RunOptions &options);
 
 /// Make sure `dir` can be created and written before anything runs (InputError otherwise).

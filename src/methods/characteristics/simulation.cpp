@@ -10,6 +10,7 @@
 
 #include "particula/core/error.hpp"
 #include "particula/core/error_norms.hpp"
+#include "particula/io/state.hpp"
 
 namespace particula::characteristics {
 
@@ -110,6 +111,19 @@ void CharacteristicSimulation::check_finite() const {
                     "characteristics: particle {} (started at x = {}) has non-finite {} at t = {}; "
                     "is v finite along its path, or is time.dt too large?",
                     j + 1, m_x0[j], names[b], m_time));
+}
+
+bool CharacteristicSimulation::save_state(io::StateWriter &w) const {
+    w.array("characteristics.state", m_state);
+    w.value("characteristics.time", m_time);
+    w.value("characteristics.steps", m_steps);
+    return true;
+}
+
+void CharacteristicSimulation::load_state(io::StateReader &r) {
+    r.array_into("characteristics.state", m_state, 3 * m_n);
+    m_time = r.value<Real>("characteristics.time");
+    m_steps = r.value<std::size_t>("characteristics.steps");
 }
 
 std::vector<Real> CharacteristicSimulation::positions() const {

@@ -61,6 +61,12 @@ public:
         return {m_solver.error()};
     }
 
+    bool save_state(io::StateWriter &w) const override {
+        m_solver.save_state(w);
+        return true;
+    }
+    void load_state(io::StateReader &r) override { m_solver.load_state(r); }
+
 private:
     FvSolver m_solver;
 };

@@ -149,4 +149,18 @@ FieldError FvSolver::error() const {
     return e.result();
 }
 
+void FvSolver::save_state(io::StateWriter &w) const {
+    w.array("finite_volume.u", m_u);
+    w.value("finite_volume.time", m_t);
+    w.value("finite_volume.inflow", m_inflow);
+    w.value("finite_volume.steps", m_steps);
+}
+
+void FvSolver::load_state(io::StateReader &r) {
+    r.array_into("finite_volume.u", m_u, m_u.size());
+    m_t = r.value<Real>("finite_volume.time");
+    m_inflow = r.value<Real>("finite_volume.inflow");
+    m_steps = r.value<std::size_t>("finite_volume.steps");
+}
+
 } // namespace particula::finite_volume

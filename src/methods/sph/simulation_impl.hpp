@@ -137,6 +137,12 @@ public:
                 view(fields::smoothing_lengths, m_solver.h().data(), 1, false)};
     }
 
+    bool save_state(io::StateWriter &w) const override {
+        m_solver.save_state(w);
+        return true;
+    }
+    void load_state(io::StateReader &r) override { m_solver.load_state(r); }
+
     const Solver<D, K, neighbours::CellList<D>> &solver() const { return m_solver; }
 
 private:

@@ -54,6 +54,9 @@ public:
     /// the exact flow map.  L1 = sum |e_j| dx_j, L2 = sqrt(sum e_j^2 dx_j), Linf = max |e_j|,
     /// with dx_j the current Voronoi length of particle j.
     std::vector<FieldError> errors() const override;
+    /// The state vector, the time and the step count (the rest follows from the case).
+    bool save_state(io::StateWriter &w) const override;
+    void load_state(io::StateReader &r) override;
 
     const Settings &settings() const { return m_settings; }
     std::size_t steps() const { return m_steps; }

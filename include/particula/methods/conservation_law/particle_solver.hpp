@@ -40,6 +40,7 @@
 
 #include "particula/core/types.hpp"
 #include "particula/flux/flux.hpp"
+#include "particula/io/state.hpp"
 
 namespace particula::conservation_law {
 
@@ -118,6 +119,12 @@ public:
     Real total_variation() const;
 
     const SolverCounters &counters() const { return m_counters; }
+
+    /// Checkpoints (particle_solver_state.cpp): the chain with its free slots, the shock
+    /// particles and their cached positions, the event queue as it lies in memory (so that
+    /// events of equal time leave it in the same order), the balances and the counters.
+    void save_state(io::StateWriter &w) const;
+    void load_state(io::StateReader &r);
     const SolverSettings &settings() const { return m_settings; }
 
 private:

@@ -33,6 +33,11 @@ public:
     Snapshot snapshot() const override;
     std::vector<Total> totals() const override;
     std::vector<FieldError> errors() const override;
+    bool save_state(io::StateWriter &w) const override {
+        m_solver.save_state(w);
+        return true;
+    }
+    void load_state(io::StateReader &r) override { m_solver.load_state(r); }
 
     const ParticleSolver &solver() const { return m_solver; }
     const exact::ScalarProblem &problem() const { return m_problem; }

@@ -10,6 +10,7 @@
 
 #include "particula/core/simulation.hpp"
 #include "particula/exact/scalar_problem.hpp"
+#include "particula/io/state.hpp"
 
 namespace particula::finite_volume {
 
@@ -38,6 +39,10 @@ public:
 
     const exact::ScalarProblem &problem() const { return m_problem; }
     std::size_t steps() const { return m_steps; }
+
+    /// Checkpoints: the cell averages, the time, the inflow and the step count.
+    void save_state(io::StateWriter &w) const;
+    void load_state(io::StateReader &r);
 
 private:
     /// du/dt of every cell; also returns the net boundary inflow rate.

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "particula/core/types.hpp"
+#include "particula/io/state.hpp"
 #include "particula/methods/shallow_water/solver.hpp"
 
 namespace particula::shallow_water {
@@ -98,6 +99,11 @@ public:
     Real outflow_volume() const { return m_outflow; }
     /// Particles split at fronts so far.
     std::size_t splits() const { return m_split; }
+
+    /// Checkpoints (state.cpp): interfaces, volumes, velocities, the ends' conditions, the
+    /// time, the impulses and the counters.
+    void save_state(io::StateWriter &w) const;
+    void load_state(io::StateReader &r);
 
     /// The time derivatives at state (X, u): X' (n + 1), u' (n); public for tests.  Also
     /// returns the external forces (walls, bed) and, `with_dt`, the largest stable step.

@@ -50,6 +50,12 @@ public:
         return {{"mass", t.mass}, {"momentum", t.momentum}, {"energy", t.energy}};
     }
 
+    bool save_state(io::StateWriter &w) const override {
+        m_solver.save_state(w);
+        return true;
+    }
+    void load_state(io::StateReader &r) override { m_solver.load_state(r); }
+
     const S &solver() const { return m_solver; }
     bool has_exact() const { return bool(m_exact); }
 

@@ -20,6 +20,7 @@
 
 #include "particula/core/types.hpp"
 #include "particula/integrators/runge_kutta.hpp"
+#include "particula/io/state.hpp"
 #include "particula/mls/fit.hpp"
 #include "particula/mls/neighbours.hpp"
 
@@ -97,6 +98,10 @@ public:
     Real outflow_mass() const { return m_outflow; }
     std::size_t inserted() const { return m_inserted; }
     std::size_t merged() const { return m_merged; }
+
+    /// Checkpoints (state.cpp): the particles, the time, the balances and the counters.
+    void save_state(io::StateWriter &w) const;
+    void load_state(io::StateReader &r);
 
     /// Voronoi length of each particle: (x_{j+1} - x_{j-1})/2 inside; at a wall the distance to
     /// the wall is added, at an open end or a front the half gap is mirrored outwards.

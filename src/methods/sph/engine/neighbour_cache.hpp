@@ -17,6 +17,7 @@
 #include "particula/core/box.hpp"
 #include "particula/core/error.hpp"
 #include "particula/core/vec.hpp"
+#include "particula/io/state.hpp"
 
 namespace particula::sph::engine {
 
@@ -94,6 +95,44 @@ public:
     }
     /// The particles were reordered: the lists hold the old indices.
     void invalidate() { m_verlet_valid = false; }
+
+    /// Checkpoints: what outlives a step, the Verlet lists (each particle's list, wherever a
+    /// thread keeps it), their radii, reference positions and skin.  A list's order is the order
+    /// of the sums over it, so the lists are saved rather than rebuilt.
+    void save_lists(io::StateWriter &w) const {
+        w.value("sph.verlet_valid", m_verlet_valid);
+        w.value("sph.verlet_skin", m_skin);
+        w.array("sph.verlet_x_ref", m_x_ref);
+        w.array("sph.verlet_radius", m_vl_radius);
+        w.array("sph.verlet_count", m_vl_count);
+        std::vector<std::uint32_t> flat;
+        if (m_verlet_valid)
+            for (std::size_t i = 0; i < m_vl_count.size(); ++i) {
+                const auto list = verlet_list(i);
+                flat.insert(flat.end(), list.begin(), list.end());
+            }
+        w.array("sph.verlet_lists", flat);
+    }
+    /// Restores what save_lists wrote, all lists in the first thread's storage.
+    void load_lists(io::StateReader &r) {
+        m_verlet_valid = r.value<bool>("sph.verlet_valid");
+        m_skin = r.value<Real>("sph.verlet_skin");
+        r.array_into("sph.verlet_x_ref", m_x_ref);
+        r.array_into("sph.verlet_radius", m_vl_radius);
+        const std::size_t n = m_vl_radius.size();
+        r.array_into("sph.verlet_count", m_vl_count, n);
+        m_vl.assign(std::size_t(std::max(1, omp_get_max_threads())), IndexList{});
+        r.array_into("sph.verlet_lists", static_cast<std::vector<std::uint32_t> &>(m_vl[0]));
+        m_vl_thread.assign(n, 0);
+        m_vl_begin.resize(n);
+        std::size_t begin = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            m_vl_begin[i] = begin;
+            begin += m_vl_count[i];
+        }
+        if (m_verlet_valid && (begin != m_vl[0].size() || m_x_ref.size() != n))
+            throw InputError("sph: the checkpoint's Verlet lists do not match their counts");
+    }
 
     /// At the start of a thread's share of the density loop.
     void begin_thread(std::size_t thread, bool rebuild) {

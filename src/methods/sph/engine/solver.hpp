@@ -76,6 +76,11 @@ public:
     /// One leapfrog kick-drift-kick step, never past t_stop; returns the step taken.
     Real step(Real t_stop);
 
+    /// Checkpoints (solver_state.hpp): every particle column, the Verlet lists, the clock and
+    /// the flags that decide the next step; the rest is rebuilt in every step.
+    void save_state(io::StateWriter &w) const;
+    void load_state(io::StateReader &r);
+
 private:
     void check_initial() const;
     void compute_forces();
@@ -355,6 +360,12 @@ void Solver<D, K, S>::check_finite() const {
     if (!std::isfinite(m_dt_next) || !(m_dt_next > 0))
         throw RunError(fmt::format("sph: non-finite time step at step {}, t = {}", m_step, m_t));
 }
+
+} // namespace particula::sph
+
+#include "engine/solver_state.hpp"
+
+namespace particula::sph {
 
 // The solvers with the cubic spline on the cell list are compiled once, in solver_cubic.cpp
 // (the tests and benchmarks use them); the other kernels where the method is built.

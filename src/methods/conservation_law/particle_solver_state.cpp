@@ -1,0 +1,89 @@
+// Checkpoints of the particle solver: every member that changes while it runs, as raw bytes.
+#include <array>
+#include <cstdint>
+#include <queue>
+#include <vector>
+
+#include "particula/methods/conservation_law/particle_solver.hpp"
+
+namespace particula::conservation_law {
+
+namespace {
+
+/// The container under a priority queue, in its heap order (the standard keeps it as the
+/// protected member `c`, which a derived class may name).
+template <class Queue>
+auto &heap_of(Queue &q) {
+    struct Access : Queue {
+        static auto &get(Queue &queue) { return queue.*(&Access::c); }
+    };
+    return Access::get(q);
+}
+
+} // namespace
+
+void ParticleSolver::save_state(io::StateWriter &w) const {
+    w.value("cl.time", m_t);
+    w.array("cl.X", m_X);
+    w.array("cl.u", m_u);
+    w.array("cl.c", m_c);
+    w.array("cl.next", m_next);
+    w.array("cl.prev", m_prev);
+    w.array("cl.version", m_version);
+    w.array("cl.alive", m_alive);
+    w.array("cl.shock", m_shock);
+    w.array("cl.kind", m_kind);
+    w.array("cl.shock_particles", m_sp);
+    w.array("cl.shock_x", m_sx);
+    w.array("cl.shock_x_time", m_sx_t);
+    w.array("cl.shock_x_epoch", m_sx_epoch);
+    w.value("cl.epoch", m_epoch);
+    w.array("cl.id", m_id);
+    w.array("cl.free", m_free);
+    w.value("cl.head_tail_count", std::array<std::size_t, 3>{m_head, m_tail, m_count});
+    w.value("cl.next_id", m_next_id);
+    w.value("cl.balances", std::array<Real, 3>{m_removed_area, m_added_area, m_end_flux});
+    w.value("cl.shape", std::array<bool, 2>{m_convex, m_has_inflection});
+    w.value("cl.ustar", m_ustar);
+    auto &queue = const_cast<decltype(m_queue) &>(m_queue);
+    w.array("cl.queue", heap_of(queue));
+    w.value("cl.counters", m_counters);
+}
+
+void ParticleSolver::load_state(io::StateReader &r) {
+    m_t = r.value<Real>("cl.time");
+    r.array_into("cl.X", m_X);
+    const std::size_t slots = m_X.size();
+    r.array_into("cl.u", m_u, slots);
+    r.array_into("cl.c", m_c, slots);
+    r.array_into("cl.next", m_next, slots);
+    r.array_into("cl.prev", m_prev, slots);
+    r.array_into("cl.version", m_version, slots);
+    r.array_into("cl.alive", m_alive, slots);
+    r.array_into("cl.shock", m_shock, slots);
+    r.array_into("cl.kind", m_kind);
+    r.array_into("cl.shock_particles", m_sp);
+    r.array_into("cl.shock_x", m_sx);
+    r.array_into("cl.shock_x_time", m_sx_t);
+    r.array_into("cl.shock_x_epoch", m_sx_epoch);
+    m_epoch = r.value<std::uint64_t>("cl.epoch");
+    r.array_into("cl.id", m_id, slots);
+    r.array_into("cl.free", m_free);
+    const auto ends = r.value<std::array<std::size_t, 3>>("cl.head_tail_count");
+    const auto balances = r.value<std::array<Real, 3>>("cl.balances");
+    const auto shape = r.value<std::array<bool, 2>>("cl.shape");
+    m_head = ends[0];
+    m_tail = ends[1];
+    m_count = ends[2];
+    m_next_id = r.value<ParticleId>("cl.next_id");
+    m_removed_area = balances[0];
+    m_added_area = balances[1];
+    m_end_flux = balances[2];
+    m_convex = shape[0];
+    m_has_inflection = shape[1];
+    m_ustar = r.value<Real>("cl.ustar");
+    r.array_into("cl.queue", heap_of(m_queue));
+    m_counters = r.value<SolverCounters>("cl.counters");
+}
+
+} // namespace particula::conservation_law

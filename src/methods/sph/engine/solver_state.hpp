@@ -1,0 +1,54 @@
+#pragma once
+// Checkpoints of the SPH solver: every column of engine::Particles (walked by for_each_column,
+// so that a new column is saved with the others), the Verlet lists of the neighbour cache, and
+// the scalars that carry from step to step.  Included by solver.hpp after the class.
+#include <cstddef>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "engine/solver.hpp"
+#include "particula/io/state.hpp"
+
+namespace particula::sph {
+
+template <int D, class K, class S>
+void Solver<D, K, S>::save_state(io::StateWriter &w) const {
+    w.value("sph.particles", m_n);
+    w.value("sph.columns", engine::Particles<D>::column_count);
+    std::size_t k = 0;
+    const_cast<engine::Particles<D> &>(m_p).for_each_column(
+        [&](const auto &col) { w.array(fmt::format("sph.column.{}", k++), col); });
+    m_cache.save_lists(w);
+    w.value("sph.time", m_t);
+    w.value("sph.dt_next", m_dt_next);
+    w.value("sph.step", m_step);
+    w.value("sph.h_fixed", m_h_fixed);
+    w.value("sph.sort_pending", m_sort_pending);
+    w.value("sph.rho_evolved", m_rho_evolved);
+}
+
+template <int D, class K, class S>
+void Solver<D, K, S>::load_state(io::StateReader &r) {
+    const auto n = r.value<std::size_t>("sph.particles");
+    const auto columns = r.value<std::size_t>("sph.columns");
+    if (columns != engine::Particles<D>::column_count)
+        throw InputError(fmt::format("sph: the checkpoint holds {} particle columns, this "
+                                     "version {}",
+                                     columns, engine::Particles<D>::column_count));
+    m_n = n;
+    std::size_t k = 0;
+    m_p.for_each_column([&](auto &col) { r.array_into(fmt::format("sph.column.{}", k++), col); });
+    if (m_p.x.size() != m_n || m_p.id.size() != m_n)
+        throw InputError("sph: the checkpoint's particle columns do not match its count");
+    m_cache.load_lists(r);
+    m_t = r.value<Real>("sph.time");
+    m_dt_next = r.value<Real>("sph.dt_next");
+    m_step = r.value<long>("sph.step");
+    m_h_fixed = r.value<Real>("sph.h_fixed");
+    m_sort_pending = r.value<bool>("sph.sort_pending");
+    m_rho_evolved = r.value<bool>("sph.rho_evolved");
+    m_source.clear();
+}
+
+} // namespace particula::sph

@@ -1,0 +1,124 @@
+// A simulation continued from a saved state takes the steps the saved one would have taken:
+// for every method family, the state saved at several steps is loaded into a simulation built
+// from the same case (on 1 and 2 threads) and run to the end, and its final state must equal
+// the uninterrupted run's bit for bit (the saved bytes hold every value that carries from step
+// to step, so equal bytes are equal futures).
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "particula/io/config.hpp"
+#include "particula/io/state.hpp"
+#include "particula/run/build_info.hpp"
+#include "particula/run/runner.hpp"
+
+using namespace particula;
+
+namespace {
+
+struct RestartCase {
+    std::string label;
+    std::string file;
+    std::vector<std::string> set;
+};
+
+std::ostream &operator<<(std::ostream &os, const RestartCase &c) { return os << c.label; }
+
+run::PreparedRun make(const RestartCase &c) {
+    return run::prepare(io::Config::from_file(run::cases_dir() / (c.file + ".toml"), c.set));
+}
+
+std::string state_of(const Simulation &sim) {
+    io::StateWriter w;
+    EXPECT_TRUE(sim.save_state(w));
+    return w.bytes();
+}
+
+/// The particle columns of a snapshot as bytes (coordinates, velocities, ids, every field).
+std::string snapshot_bytes(const Snapshot &s) {
+    std::string out;
+    auto add = [&](const void *p, std::size_t n) { out.append(static_cast<const char *>(p), n); };
+    add(s.coordinates.data(), s.coordinates.size() * sizeof(s.coordinates[0]));
+    add(s.velocities.data(), s.velocities.size() * sizeof(s.velocities[0]));
+    add(s.ids.data(), s.ids.size() * sizeof(s.ids[0]));
+    for (const auto &f : s.fields) add(f.values.data(), f.values.size() * sizeof(Real));
+    return out;
+}
+
+class Restart : public ::testing::TestWithParam<RestartCase> {};
+
+TEST_P(Restart, ContinuesBitForBitFromAnySavedStep) {
+    const RestartCase &c = GetParam();
+    omp_set_num_threads(1);
+    run::PreparedRun a = make(c);
+    std::vector<std::string> states{state_of(*a.sim)};
+    while (a.sim->time() < a.t_end) {
+        a.sim->step(a.t_end);
+        states.push_back(state_of(*a.sim));
+        ASSERT_LT(states.size(), 3000u) << "keep the case small";
+    }
+    const std::size_t n = states.size() - 1;
+    ASSERT_GE(n, 6u) << "too few steps to interrupt";
+    const std::string end_snapshot = snapshot_bytes(a.sim->snapshot());
+    for (const std::size_t k : {std::size_t(0), std::size_t(1), n / 3, 2 * n / 3 + 1})
+        for (const int threads : {1, 2}) {
+            SCOPED_TRACE(testing::Message() << "saved at step " << k << " of " << n << ", "
+                                            << threads << " threads");
+            omp_set_num_threads(threads);
+            run::PreparedRun b = make(c);
+            io::StateReader r(states[k], "saved state");
+            b.sim->load_state(r);
+            EXPECT_TRUE(r.at_end());
+            EXPECT_TRUE(state_of(*b.sim) == states[k]) << "the loaded state saves differently";
+            std::size_t steps = k;
+            while (b.sim->time() < b.t_end && steps < n + 5) {
+                b.sim->step(b.t_end);
+                ++steps;
+            }
+            EXPECT_EQ(steps, n);
+            EXPECT_TRUE(state_of(*b.sim) == states.back()) << "the final states differ";
+            EXPECT_TRUE(snapshot_bytes(b.sim->snapshot()) == end_snapshot);
+        }
+    omp_set_num_threads(1);
+}
+
+TEST(Restart, AStateOfAnotherCaseIsRefused) {
+    omp_set_num_threads(1);
+    run::PreparedRun a = make({"", "continuity_sine", {"particles.count=40"}});
+    run::PreparedRun b = make({"", "continuity_sine", {"particles.count=50"}});
+    const std::string s = state_of(*a.sim);
+    io::StateReader r(s, "saved state");
+    EXPECT_THROW(b.sim->load_state(r), InputError);
+    run::PreparedRun fv = make({"", "buckley_leverett_fv", {}});
+    io::StateReader r2(s, "saved state");
+    EXPECT_THROW(fv.sim->load_state(r2), InputError);
+}
+
+const std::vector<RestartCase> cases = {
+    {"characteristics", "continuity_sine", {"particles.count=40", "time.end=0.3"}},
+    {"conservation_law_merge", "burgers_sine", {"particles.count=40"}},
+    {"conservation_law_envelope",
+     "burgers_sine",
+     {"particles.count=40", "conservation_law.shocks=\"envelope\""}},
+    {"conservation_law_shock_particles",
+     "burgers_sine",
+     {"particles.count=40", "conservation_law.shocks=\"shock_particles\""}},
+    {"conservation_law_inflection", "buckley_leverett", {"particles.count=40"}},
+    {"conservation_law_source", "burgers_obstacle", {"particles.count=30", "time.end=1"}},
+    {"finite_volume", "buckley_leverett_fv", {"particles.count=50"}},
+    {"shallow_water_conservative", "dam_break_dry", {"particles.count=60"}},
+    {"shallow_water_mls",
+     "dam_break_wet",
+     {"particles.count=60", "shallow_water.scheme=\"mls\"", "time.end=0.05"}},
+    {"sph_1d", "sod", {"particles.count=80", "time.end=0.05"}},
+    {"sph_2d", "gresho_2d", {"particles.count=16", "time.end=0.05"}},
+    {"sph_3d", "sedov_3d", {"particles.count=10", "time.end=0.004"}},
+};
+
+INSTANTIATE_TEST_SUITE_P(EveryMethodFamily, Restart, ::testing::ValuesIn(cases),
+                         [](const auto &info) { return info.param.label; });
+
+} // namespace
