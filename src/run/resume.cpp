@@ -43,6 +43,17 @@ LoadedCheckpoint newest_valid(const fs::path &dir, std::vector<std::string> &not
     throw InputError(fmt::format("no valid checkpoint: {}", damaged));
 }
 
+/// The case file the run was made from, as its resolved case names it in its first line (so
+/// that the resolved case written again is the same text), else one named after the run.
+std::string case_source(const CheckpointInfo &info, const fs::path &dir) {
+    constexpr std::string_view head = "# Resolved configuration of ";
+    const std::string &text = info.resolved_case;
+    const auto end = text.find(": every key the run read");
+    if (text.rfind(head, 0) == 0 && end != std::string::npos && end < text.find('\n'))
+        return text.substr(head.size(), end - head.size());
+    return (dir / (info.case_name + ".toml")).string();
+}
+
 } // namespace
 
 ResumedRun prepare_resume(const fs::path &dir, const std::vector<std::string> &overrides) {
@@ -58,9 +69,8 @@ ResumedRun prepare_resume(const fs::path &dir, const std::vector<std::string> &o
                                     "{} ({}): the continuation may differ from a run of either",
                                     c.info.version, c.info.git_revision, version(),
                                     git_revision()));
-    // The case is named after the run, as its snapshots are.
-    const fs::path source = dir / (c.info.case_name + ".toml");
-    ResumedRun r{prepare(io::Config::from_string(c.info.resolved_case, source.string(), overrides)),
+    const std::string source = case_source(c.info, dir);
+    ResumedRun r{prepare(io::Config::from_string(c.info.resolved_case, source, overrides)),
                  std::move(c.driver), c.file, std::move(notes), false};
     if (r.prepared.method != c.info.method)
         throw InputError(fmt::format("{}: the checkpoint's method {} is not its case's {}",

@@ -12,21 +12,21 @@ here=$(dirname "$(realpath "$0")")
 source "$here/check.sh"
 
 case $family in
-characteristics) args=(continuity_sine --set particles.count=4000 --set time.end=3) ;;
-conservation_law) args=(burgers_sine --set particles.count=400 --set
-  'conservation_law.shocks="shock_particles"' --set time.end=3) ;;
-finite_volume) args=(buckley_leverett_fv --set particles.count=800) ;;
-shallow_water) args=(dam_break_dry --set particles.count=400) ;;
-shallow_water_mls) args=(dam_break_wet --set particles.count=200 --set
-  'shallow_water.scheme="mls"' --set time.end=0.1) ;;
-sph_1d) args=(sod --set particles.count=160 --set time.end=0.1) ;;
-sph_2d) args=(gresho_2d --set particles.count=24 --set time.end=0.05) ;;
+characteristics) end=2 args=(continuity_sine --set particles.count=400 --set time.dt=0.004) ;;
+conservation_law) end=3 args=(burgers_sine --set particles.count=400 --set
+  'conservation_law.shocks="shock_particles"') ;;
+finite_volume) end=0.5 args=(buckley_leverett_fv --set particles.count=800) ;;
+shallow_water) end=0.25 args=(dam_break_dry --set particles.count=400) ;;
+shallow_water_mls) end=20 args=(dam_break_wet --set particles.count=400 --set
+  'shallow_water.scheme="mls"') ;;
+sph_1d) end=0.1 args=(sod --set particles.count=160) ;;
+sph_2d) end=0.05 args=(gresho_2d --set particles.count=24 --set output.vtk=true) ;;
 *) echo "unknown family $family"; exit 2 ;;
 esac
-args+=(--set 'output.checkpoint_every="4 steps"' --set output.every="$(
-  [[ $family == sph_2d ]] && echo 0.01 || echo 0.05)" --set output.diagnostics_every=3
-  --set output.csv=true)
-[[ $family == sph_2d ]] && args+=(--set output.vtk=true)
+# Four outputs, a diagnostics row every 3 steps, a checkpoint every 4.
+times=$(awk -v e=$end 'BEGIN { printf "[%.17g,%.17g,%.17g,%.17g]", e/4, e/2, 3*e/4, e }')
+args+=(--set time.end=$end --set "output.times=$times" --set output.diagnostics_every=3
+  --set 'output.checkpoint_every="4 steps"' --set output.csv=true)
 
 # The uninterrupted run, and how long it takes (the kills fall anywhere in that time).
 start=$(date +%s.%N)
@@ -48,12 +48,12 @@ for trial in $(seq "$trials"); do
   sleep "$(awk -v r=$RANDOM -v d="$duration" 'BEGIN { printf "%.3f", r / 32768 * d }')"
   kill -9 $pid 2>/dev/null && kills=$((kills + 1))
   wait $pid 2>/dev/null
-  python3 "$here/run_files.py" check "$dir" || unreadable=$((unreadable + 1))
+  /usr/bin/python3 "$here/run_files.py" check "$dir" || unreadable=$((unreadable + 1))
 done
 echo "$kills kills, $resumes resumes, $unreadable directories with an unreadable file"
 check "every file left by a kill is complete and readable" test $unreadable -eq 0
 check "the last resume completes the run" "$particula" resume "$dir" --threads 2
 check "the outputs equal the uninterrupted run's bit for bit" \
-  python3 "$here/run_files.py" compare "$tmp/ref" "$dir"
+  /usr/bin/python3 "$here/run_files.py" compare "$tmp/ref" "$dir"
 check "no temporary file is left" bash -c "! compgen -G '$dir/.*.tmp*'"
 finish

@@ -8,8 +8,8 @@ particula=$(realpath "$1")
 here=$(dirname "$(realpath "$0")")
 source "$here/check.sh"
 
-args=(continuity_sine --set particles.count=20000 --set time.end=1 --set output.every=0.25
-  --set 'output.checkpoint_every="0.1"' --set output.csv=true)
+args=(continuity_sine --set particles.count=400 --set time.dt=0.002 --set time.end=1
+  --set 'output.times=[0.25,0.5,0.75]' --set 'output.checkpoint_every="0.1"' --set output.csv=true)
 "$particula" run "${args[@]}" -o "$tmp/ref" >/dev/null 2>&1
 
 # SIGTERM while stepping: a checkpoint of the state reached, exit 143, and resume finishes it.
@@ -21,7 +21,7 @@ wait $pid
 check "SIGTERM stops the run with 143" test $? -eq 143
 check "the stopped run left a checkpoint" compgen -G "$tmp/term/checkpoint_*.state"
 check "resume finishes it" "$particula" resume "$tmp/term"
-check "to the outputs of the uninterrupted run" python3 "$here/run_files.py" compare "$tmp/ref" "$tmp/term"
+check "to the outputs of the uninterrupted run" /usr/bin/python3 "$here/run_files.py" compare "$tmp/ref" "$tmp/term"
 check "two checkpoints are kept" test "$(ls "$tmp/term"/checkpoint_*.state | wc -l)" -eq 2
 
 # A finished run: nothing to do; other keys refused; time.end extends it.
@@ -34,7 +34,7 @@ check "an earlier end is refused with 2" test $? -eq 2
 "$particula" run "${args[@]}" --set time.end=1.5 -o "$tmp/long" >/dev/null 2>&1
 cp -r "$tmp/term" "$tmp/extended"
 check "time.end extends a finished run" "$particula" resume "$tmp/extended" --set time.end=1.5
-check "to the outputs of a longer run" python3 "$here/run_files.py" compare "$tmp/long" "$tmp/extended"
+check "to the outputs of a longer run" /usr/bin/python3 "$here/run_files.py" compare "$tmp/long" "$tmp/extended"
 
 # A damaged newest checkpoint: the older one is used, and the program says so.
 cp -r "$tmp/term" "$tmp/damaged"
@@ -43,7 +43,7 @@ printf 'X' | dd of="$newest" bs=1 seek=200 conv=notrunc 2>/dev/null
 "$particula" resume "$tmp/damaged" --set time.end=1.5 >/dev/null 2>"$tmp/err"
 check "a damaged checkpoint is passed over" test $? -eq 0
 check "and named" grep -q "checksum does not match); resuming from the older" "$tmp/err"
-check "the older one gives the same run" python3 "$here/run_files.py" compare "$tmp/long" "$tmp/damaged"
+check "the older one gives the same run" /usr/bin/python3 "$here/run_files.py" compare "$tmp/long" "$tmp/damaged"
 truncate -s 100 "$tmp/damaged"/checkpoint_*.state
 "$particula" resume "$tmp/damaged" >/dev/null 2>"$tmp/err"
 check "no valid checkpoint: exit 2" test $? -eq 2
@@ -54,5 +54,5 @@ check "no checkpoint at all: exit 2" bash -c "! '$particula' resume '$tmp' 2>/de
   -o "$tmp/failed" >/dev/null 2>"$tmp/err"
 check "a failing run exits 3" test $? -eq 3
 check "leaves a checkpoint" compgen -G "$tmp/failed/checkpoint_*.state"
-check "whose files are all readable" python3 "$here/run_files.py" check "$tmp/failed"
+check "whose files are all readable" /usr/bin/python3 "$here/run_files.py" check "$tmp/failed"
 finish

@@ -4,6 +4,7 @@
 #include <queue>
 #include <vector>
 
+#include "particula/core/error.hpp"
 #include "particula/methods/conservation_law/particle_solver.hpp"
 
 namespace particula::conservation_law {
@@ -45,8 +46,22 @@ void ParticleSolver::save_state(io::StateWriter &w) const {
     w.value("cl.balances", std::array<Real, 3>{m_removed_area, m_added_area, m_end_flux});
     w.value("cl.shape", std::array<bool, 2>{m_convex, m_has_inflection});
     w.value("cl.ustar", m_ustar);
-    auto &queue = const_cast<decltype(m_queue) &>(m_queue);
-    w.array("cl.queue", heap_of(queue));
+    // The events field by field (an Event has padding, whose bytes are not its value).
+    const auto &heap = heap_of(const_cast<decltype(m_queue) &>(m_queue));
+    std::vector<Real> times;
+    std::vector<int> kinds;
+    std::vector<std::size_t> pairs;
+    std::vector<std::uint64_t> versions;
+    for (const Event &e : heap) {
+        times.push_back(e.time);
+        kinds.push_back(int(e.kind));
+        pairs.insert(pairs.end(), {e.i, e.j});
+        versions.insert(versions.end(), {e.vi, e.vj});
+    }
+    w.array("cl.queue_time", times);
+    w.array("cl.queue_kind", kinds);
+    w.array("cl.queue_pair", pairs);
+    w.array("cl.queue_version", versions);
     w.value("cl.counters", m_counters);
 }
 
@@ -70,19 +85,30 @@ void ParticleSolver::load_state(io::StateReader &r) {
     r.array_into("cl.id", m_id, slots);
     r.array_into("cl.free", m_free);
     const auto ends = r.value<std::array<std::size_t, 3>>("cl.head_tail_count");
-    const auto balances = r.value<std::array<Real, 3>>("cl.balances");
-    const auto shape = r.value<std::array<bool, 2>>("cl.shape");
     m_head = ends[0];
     m_tail = ends[1];
     m_count = ends[2];
     m_next_id = r.value<ParticleId>("cl.next_id");
+    const auto balances = r.value<std::array<Real, 3>>("cl.balances");
+    const auto shape = r.value<std::array<bool, 2>>("cl.shape");
     m_removed_area = balances[0];
     m_added_area = balances[1];
     m_end_flux = balances[2];
     m_convex = shape[0];
     m_has_inflection = shape[1];
     m_ustar = r.value<Real>("cl.ustar");
-    r.array_into("cl.queue", heap_of(m_queue));
+    const auto times = r.array<Real>("cl.queue_time");
+    const auto kinds = r.array<int>("cl.queue_kind");
+    const auto pairs = r.array<std::size_t>("cl.queue_pair");
+    const auto versions = r.array<std::uint64_t>("cl.queue_version");
+    if (kinds.size() != times.size() || pairs.size() != 2 * times.size() ||
+        versions.size() != 2 * times.size())
+        throw InputError("conservation_law: the checkpoint's event queue is damaged");
+    auto &heap = heap_of(m_queue);
+    heap.clear();
+    for (std::size_t k = 0; k < times.size(); ++k)
+        heap.push_back({times[k], EventKind(kinds[k]), pairs[2 * k], pairs[2 * k + 1],
+                        versions[2 * k], versions[2 * k + 1]});
     m_counters = r.value<SolverCounters>("cl.counters");
 }
 

@@ -3,6 +3,7 @@
 // from the same case (on 1 and 2 threads) and run to the end, and its final state must equal
 // the uninterrupted run's bit for bit (the saved bytes hold every value that carries from step
 // to step, so equal bytes are equal futures).
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -27,14 +28,36 @@ struct RestartCase {
 
 std::ostream &operator<<(std::ostream &os, const RestartCase &c) { return os << c.label; }
 
+/// The case with its overrides; a shorter time.end is also the one output time.
 run::PreparedRun make(const RestartCase &c) {
-    return run::prepare(io::Config::from_file(run::cases_dir() / (c.file + ".toml"), c.set));
+    std::vector<std::string> set = c.set;
+    for (const std::string &s : c.set)
+        if (s.rfind("time.end=", 0) == 0) set.push_back("output.times=[" + s.substr(9) + "]");
+    return run::prepare(io::Config::from_file(run::cases_dir() / (c.file + ".toml"), set));
 }
 
 std::string state_of(const Simulation &sim) {
     io::StateWriter w;
     EXPECT_TRUE(sim.save_state(w));
     return w.bytes();
+}
+
+/// The name of the first record (io/state.hpp: name length, name, element size, count,
+/// bytes) where two saved states differ, for the failure message.
+std::string first_difference(const std::string &a, const std::string &b) {
+    std::size_t pos = 0;
+    while (pos < a.size() && pos < b.size()) {
+        std::uint32_t len = 0, size = 0;
+        std::uint64_t count = 0;
+        std::memcpy(&len, a.data() + pos, 4);
+        const std::string name = a.substr(pos + 4, len);
+        std::memcpy(&size, a.data() + pos + 4 + len, 4);
+        std::memcpy(&count, a.data() + pos + 8 + len, 8);
+        const std::size_t end = pos + 16 + len + size * count;
+        if (a.compare(pos, end - pos, b, pos, end - pos) != 0) return name;
+        pos = end;
+    }
+    return a.size() == b.size() ? "none" : "the length";
 }
 
 /// The particle columns of a snapshot as bytes (coordinates, velocities, ids, every field).
@@ -65,8 +88,8 @@ TEST_P(Restart, ContinuesBitForBitFromAnySavedStep) {
     const std::string end_snapshot = snapshot_bytes(a.sim->snapshot());
     for (const std::size_t k : {std::size_t(0), std::size_t(1), n / 3, 2 * n / 3 + 1})
         for (const int threads : {1, 2}) {
-            SCOPED_TRACE(testing::Message() << "saved at step " << k << " of " << n << ", "
-                                            << threads << " threads");
+            SCOPED_TRACE(testing::Message()
+                         << "saved at step " << k << " of " << n << ", " << threads << " threads");
             omp_set_num_threads(threads);
             run::PreparedRun b = make(c);
             io::StateReader r(states[k], "saved state");
@@ -79,7 +102,10 @@ TEST_P(Restart, ContinuesBitForBitFromAnySavedStep) {
                 ++steps;
             }
             EXPECT_EQ(steps, n);
-            EXPECT_TRUE(state_of(*b.sim) == states.back()) << "the final states differ";
+            const std::string final_state = state_of(*b.sim);
+            EXPECT_TRUE(final_state == states.back())
+                << "the final states differ first in "
+                << first_difference(final_state, states.back());
             EXPECT_TRUE(snapshot_bytes(b.sim->snapshot()) == end_snapshot);
         }
     omp_set_num_threads(1);
@@ -98,7 +124,7 @@ TEST(Restart, AStateOfAnotherCaseIsRefused) {
 }
 
 const std::vector<RestartCase> cases = {
-    {"characteristics", "continuity_sine", {"particles.count=40", "time.end=0.3"}},
+    {"characteristics", "continuity_sine", {"particles.count=40", "time.dt=0.02", "time.end=0.3"}},
     {"conservation_law_merge", "burgers_sine", {"particles.count=40"}},
     {"conservation_law_envelope",
      "burgers_sine",
@@ -112,10 +138,10 @@ const std::vector<RestartCase> cases = {
     {"shallow_water_conservative", "dam_break_dry", {"particles.count=60"}},
     {"shallow_water_mls",
      "dam_break_wet",
-     {"particles.count=60", "shallow_water.scheme=\"mls\"", "time.end=0.05"}},
+     {"particles.count=200", "shallow_water.scheme=\"mls\"", "time.end=5"}},
     {"sph_1d", "sod", {"particles.count=80", "time.end=0.05"}},
     {"sph_2d", "gresho_2d", {"particles.count=16", "time.end=0.05"}},
-    {"sph_3d", "sedov_3d", {"particles.count=10", "time.end=0.004"}},
+    {"sph_3d", "sedov_3d", {"particles.count=10", "time.end=0.008"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(EveryMethodFamily, Restart, ::testing::ValuesIn(cases),
