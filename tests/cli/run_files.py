@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks on run directories for the restart tests.
 
-    run_files.py check DIR          every file in DIR is complete and readable
+    run_files.py check DIR...       every file in each DIR is complete and readable
     run_files.py compare REF DIR    DIR holds the same outputs as REF, bit for bit (apart from
                                     run metadata: run.json, checkpoints, the wall-clock column)
 """
@@ -68,7 +68,10 @@ def check_file(path: Path) -> None:
         check_h5(path)
     elif path.suffix == ".csv":
         check_csv(path)
-    elif path.suffix in (".vtu", ".pvd"):
+    elif path.suffix == ".vtu":
+        data = path.read_bytes()  # XML with raw appended data: its frame must be whole
+        assert data.startswith(b"<?xml") and data.endswith(b"</VTKFile>\n"), "cut short"
+    elif path.suffix == ".pvd":
         ET.parse(path)
     elif path.suffix == ".json":
         json.loads(path.read_text())
@@ -80,6 +83,8 @@ def check_file(path: Path) -> None:
 
 def check(directory: Path) -> int:
     bad = 0
+    if not directory.exists():
+        return 0  # killed before the run made its directory
     for path in sorted(directory.iterdir()):
         if path.name.startswith(".") and path.name != ".lock":
             continue  # a temporary file of a write under way (removed by the next run)
@@ -146,7 +151,9 @@ def compare(ref: Path, other: Path) -> int:
 
 def main() -> int:
     if sys.argv[1] == "check":
-        return 1 if check(Path(sys.argv[2])) else 0
+        bad = sum(check(Path(d)) > 0 for d in sys.argv[2:])
+        print(f"{len(sys.argv) - 2} directories checked, {bad} with a file cut short or unreadable")
+        return 1 if bad else 0
     if sys.argv[1] == "compare":
         return 1 if compare(Path(sys.argv[2]), Path(sys.argv[3])) else 0
     print(__doc__)

@@ -12,12 +12,12 @@ here=$(dirname "$(realpath "$0")")
 source "$here/check.sh"
 
 case $family in
-characteristics) end=2 args=(continuity_sine --set particles.count=400 --set time.dt=0.004) ;;
-conservation_law) end=3 args=(burgers_sine --set particles.count=400 --set
+characteristics) end=2 args=(continuity_sine --set particles.count=100 --set time.dt=0.005) ;;
+conservation_law) end=3 args=(burgers_sine --set particles.count=200 --set
   'conservation_law.shocks="shock_particles"') ;;
 finite_volume) end=0.5 args=(buckley_leverett_fv --set particles.count=800) ;;
 shallow_water) end=0.25 args=(dam_break_dry --set particles.count=400) ;;
-shallow_water_mls) end=20 args=(dam_break_wet --set particles.count=400 --set
+shallow_water_mls) end=10 args=(dam_break_wet --set particles.count=400 --set
   'shallow_water.scheme="mls"') ;;
 sph_1d) end=0.1 args=(sod --set particles.count=160) ;;
 sph_2d) end=0.05 args=(gresho_2d --set particles.count=24 --set output.vtk=true) ;;
@@ -28,32 +28,52 @@ times=$(awk -v e=$end 'BEGIN { printf "[%.17g,%.17g,%.17g,%.17g]", e/4, e/2, 3*e
 args+=(--set time.end=$end --set "output.times=$times" --set output.diagnostics_every=3
   --set 'output.checkpoint_every="4 steps"' --set output.csv=true)
 
-# The uninterrupted run, and how long it takes (the kills fall anywhere in that time).
+# The uninterrupted run, and how long it takes (the kills fall anywhere in that time, which
+# includes the start of the program).
 start=$(date +%s.%N)
 check "the uninterrupted run" "$particula" run "${args[@]}" -o "$tmp/ref" --threads 1
 duration=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.3f", e - s }')
 echo "uninterrupted: $duration s"
 
+# Chains of runs: start, kill -9 at a random moment, resume, kill again, ... until a chain
+# completes; its outputs must then equal the uninterrupted run's.  After each kill the run
+# directory is copied as it was left, and every copy is checked at the end.
 dir=$tmp/killed
-kills=0 resumes=0 unreadable=0
-for trial in $(seq "$trials"); do
-  threads=$((1 + trial % 2))
+kills=0 chains=0 matches=0 launches=0
+rm -rf "$dir"
+while ((kills < trials && launches < 10 * trials)); do
+  launches=$((launches + 1))
+  threads=$((1 + launches % 2))
   if compgen -G "$dir/checkpoint_*.state" >/dev/null; then
-    "$particula" resume "$dir" --threads $threads >/dev/null 2>"$tmp/err" &
-    resumes=$((resumes + 1))
+    "$particula" resume "$dir" --threads $threads >/dev/null 2>>"$tmp/err" &
   else
-    "$particula" run "${args[@]}" -o "$dir" --threads $threads >/dev/null 2>"$tmp/err" &
+    "$particula" run "${args[@]}" -o "$dir" --threads $threads >/dev/null 2>>"$tmp/err" &
   fi
   pid=$!
   sleep "$(awk -v r=$RANDOM -v d="$duration" 'BEGIN { printf "%.3f", r / 32768 * d }')"
-  kill -9 $pid 2>/dev/null && kills=$((kills + 1))
-  wait $pid 2>/dev/null
-  /usr/bin/python3 "$here/run_files.py" check "$dir" || unreadable=$((unreadable + 1))
+  if kill -9 $pid 2>/dev/null; then
+    kills=$((kills + 1))
+    wait $pid 2>/dev/null
+    [[ -d "$dir" ]] && cp -r "$dir" "$tmp/left_$kills"
+  else
+    wait $pid 2>/dev/null
+  fi
+  if grep -qs '"status": "completed"' "$dir/run.json"; then
+    chains=$((chains + 1))
+    /usr/bin/python3 "$here/run_files.py" compare "$tmp/ref" "$dir" && matches=$((matches + 1))
+    rm -rf "$dir"
+  fi
 done
-echo "$kills kills, $resumes resumes, $unreadable directories with an unreadable file"
-check "every file left by a kill is complete and readable" test $unreadable -eq 0
-check "the last resume completes the run" "$particula" resume "$dir" --threads 2
-check "the outputs equal the uninterrupted run's bit for bit" \
-  /usr/bin/python3 "$here/run_files.py" compare "$tmp/ref" "$dir"
-check "no temporary file is left" bash -c "! compgen -G '$dir/.*.tmp*'"
+if [[ -e "$dir" ]]; then # the last chain, resumed to its end
+  check "the last resume completes the run" "$particula" resume "$dir" --threads 2
+  chains=$((chains + 1))
+  /usr/bin/python3 "$here/run_files.py" compare "$tmp/ref" "$dir" && matches=$((matches + 1))
+fi
+echo "$family: $kills kills in $launches starts, $chains chains resumed to the end, $matches equal" \
+  "to the uninterrupted run bit for bit"
+check "at least $trials kills" test $kills -ge "$trials"
+check "every file left by a kill is complete and readable" \
+  /usr/bin/python3 "$here/run_files.py" check "$tmp"/left_*
+check "every chain's outputs equal the uninterrupted run's bit for bit" test $matches -eq $chains
+check "no temporary file is left after a resume" bash -c "! compgen -G '$dir/.*.tmp*'"
 finish
