@@ -47,6 +47,7 @@ void write_driver(io::StateWriter &w, const DriverState &d) {
     w.value("driver.last_dt", d.last_dt);
     w.value("driver.wall_seconds", d.wall_seconds);
     w.value("driver.sequence", d.sequence);
+    w.value("driver.finished", d.finished);
     std::string names;
     for (const auto &n : d.diagnostics.names) names += n + '\n';
     w.text("driver.diagnostics_names", names);
@@ -69,6 +70,7 @@ DriverState read_driver(io::StateReader &r) {
     d.last_dt = r.value<Real>("driver.last_dt");
     d.wall_seconds = r.value<double>("driver.wall_seconds");
     d.sequence = r.value<std::uint64_t>("driver.sequence");
+    d.finished = r.value<bool>("driver.finished");
     std::istringstream names(r.text("driver.diagnostics_names"));
     std::vector<std::string> columns;
     for (std::string line; std::getline(names, line);) columns.push_back(line);

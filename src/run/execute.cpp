@@ -92,7 +92,15 @@ Driver::Driver(PreparedRun &run, const RunOptions &options)
 }
 
 DriverState Driver::state() const {
-    DriverState d{m_summary.steps, m_index, m_target, m_last_dt, wall(), m_sequence, {}, {}};
+    DriverState d{m_summary.steps,
+                  m_index,
+                  m_target,
+                  m_last_dt,
+                  wall(),
+                  m_sequence,
+                  m_target >= m_run.output_times.size(),
+                  {},
+                  {}};
     if (m_dir) {
         d.diagnostics = m_dir->diagnostics();
         d.snapshots = m_dir->snapshots();
@@ -225,8 +233,9 @@ void Driver::fail(const Error &e) {
         m_dir->write_snapshot(m_index, m_sim.snapshot(), m_summary.steps);
         m_dir->finish_snapshots();
         m_dir->flush_diagnostics();
-    } catch (const Error &) {
+    } catch (const Error &written) {
         // The state itself may be unwritable; run.json still says what happened.
+        fmt::print(stderr, "particula: the last state could not be written: {}\n", written.what());
     }
     close_directory("failed", e.what());
 }
@@ -251,12 +260,11 @@ RunSummary Driver::run() {
             else
                 ++m_index;
         }
-        keep_good_state();
         for (; m_target < times.size(); ++m_target) {
+            keep_good_state(); // between outputs: a failure goes back no further than this
             step_to(times[m_target]);
             if (m_summary.interrupted) break;
             output();
-            keep_good_state();
         }
         checkpoint();                        // at the end, or the state reached before a stop
         if (m_summary.interrupted) output(); // the state reached, so that nothing is lost

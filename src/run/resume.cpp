@@ -1,6 +1,8 @@
 // Continuing a run from a checkpoint; see resume.hpp.
 #include "particula/run/resume.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "particula/core/error.hpp"
@@ -82,7 +84,12 @@ ResumedRun prepare_resume(const fs::path &dir, const std::vector<std::string> &o
         throw InputError(fmt::format("--set time.end={}: the checkpoint is at t = {}; a run can "
                                      "only be extended",
                                      r.prepared.t_end, t));
-    r.complete = r.driver.next_target >= r.prepared.output_times.size();
+    // A finished run extended to a later end: on to the first output time after its end.
+    const auto &times = r.prepared.output_times;
+    if (r.driver.finished)
+        r.driver.next_target =
+            std::size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+    r.complete = r.driver.next_target >= times.size();
     return r;
 }
 

@@ -2,8 +2,10 @@
 """Checks on run directories for the restart tests.
 
     run_files.py check DIR...       every file in each DIR is complete and readable
-    run_files.py compare REF DIR    DIR holds the same outputs as REF, bit for bit (apart from
-                                    run metadata: run.json, checkpoints, the wall-clock column)
+    run_files.py compare [--ignore-case] REF DIR
+                                    DIR holds the same outputs as REF, bit for bit (apart from
+                                    run metadata: run.json, checkpoints, the wall-clock column;
+                                    --ignore-case: and the resolved case, case.toml)
 """
 import json
 import struct
@@ -125,9 +127,12 @@ def outputs(directory: Path) -> set:
             if p.name not in skip and not p.name.startswith((".", "checkpoint_"))}
 
 
-def compare(ref: Path, other: Path) -> int:
+def compare(ref: Path, other: Path, ignore_case: bool = False) -> int:
     bad = 0
     a, b = outputs(ref), outputs(other)
+    if ignore_case:
+        a.discard("case.toml")
+        b.discard("case.toml")
     for name in sorted(a ^ b):
         print(f"only in {'the reference' if name in a else other}: {name}")
         bad += 1
@@ -135,6 +140,9 @@ def compare(ref: Path, other: Path) -> int:
         pa, pb = ref / name, other / name
         if pa.suffix == ".h5":
             ia, ib = h5_items(pa), h5_items(pb)
+            if ignore_case:
+                ia.pop("Parameters@case.toml", None)
+                ib.pop("Parameters@case.toml", None)
             diff = sorted(k for k in ia.keys() | ib.keys() if ia.get(k) != ib.get(k))
             same = not diff
         elif name == "diagnostics.csv":
@@ -155,7 +163,9 @@ def main() -> int:
         print(f"{len(sys.argv) - 2} directories checked, {bad} with a file cut short or unreadable")
         return 1 if bad else 0
     if sys.argv[1] == "compare":
-        return 1 if compare(Path(sys.argv[2]), Path(sys.argv[3])) else 0
+        ignore = sys.argv[2] == "--ignore-case"
+        dirs = sys.argv[3:] if ignore else sys.argv[2:]
+        return 1 if compare(Path(dirs[0]), Path(dirs[1]), ignore) else 0
     print(__doc__)
     return 2
 

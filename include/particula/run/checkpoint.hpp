@@ -39,6 +39,7 @@ struct DriverState {
     Real last_dt = 0;
     double wall_seconds = 0;    ///< wall time of the run so far, over all its processes
     std::uint64_t sequence = 0; ///< number of this checkpoint (1, 2, ...)
+    bool finished = false;      ///< taken at the end: every output time was reached
     Table diagnostics;          ///< the rows of diagnostics.csv so far
     std::vector<std::pair<std::size_t, Real>> snapshots; ///< outputs written: index, time
 };

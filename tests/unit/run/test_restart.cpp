@@ -11,9 +11,18 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <sstream>
+
 #include "particula/io/config.hpp"
+#include "particula/io/hdf5_snapshot.hpp"
 #include "particula/io/state.hpp"
 #include "particula/run/build_info.hpp"
+#include "particula/run/checkpoint.hpp"
 #include "particula/run/runner.hpp"
 
 using namespace particula;
@@ -143,6 +152,81 @@ const std::vector<RestartCase> cases = {
     {"sph_2d", "gresho_2d", {"particles.count=16", "time.end=0.05"}},
     {"sph_3d", "sedov_3d", {"particles.count=10", "time.end=0.008"}},
 };
+
+/// x doubles every step of 0.1; step `fail` makes it NaN (and throws, as the methods do).
+class Doubling final : public Simulation {
+public:
+    explicit Doubling(std::size_t fail) : m_fail(fail) {}
+    int dimension() const override { return 1; }
+    Real time() const override { return m_t; }
+    std::size_t particle_count() const override { return 1; }
+    Real step(Real t_stop) override {
+        const Real dt = std::min(Real(0.1), t_stop - m_t);
+        m_t = dt == t_stop - m_t ? t_stop : m_t + dt;
+        m_x = ++m_steps == m_fail ? std::numeric_limits<Real>::quiet_NaN() : 2 * m_x;
+        if (std::isnan(m_x)) throw RunError("x is NaN");
+        return dt;
+    }
+    Snapshot snapshot() const override {
+        Snapshot s;
+        s.time = m_t;
+        s.box_size = {1, 0, 0};
+        s.coordinates = {{m_x, 0, 0}};
+        s.ids = {1};
+        s.add(fields::masses, {1.0});
+        return s;
+    }
+    std::vector<Total> totals() const override { return {{"x", m_x}}; }
+    bool save_state(io::StateWriter &w) const override {
+        w.value("x", m_x);
+        w.value("t", m_t);
+        w.value("steps", m_steps);
+        return true;
+    }
+    void load_state(io::StateReader &r) override {
+        m_x = r.value<Real>("x");
+        m_t = r.value<Real>("t");
+        m_steps = r.value<std::size_t>("steps");
+    }
+
+private:
+    Real m_x = 1, m_t = 0;
+    std::size_t m_steps = 0, m_fail;
+};
+
+TEST(FailedRun, WritesItsLastFiniteStateAsASnapshotAndACheckpoint) {
+    namespace fs = std::filesystem;
+    run::PreparedRun r{.config = io::Config::from_string("x = 1\n", "doubling.toml"),
+                       .sim = std::make_unique<Doubling>(57),
+                       .method = "doubling",
+                       .t_end = 10,
+                       .output_times = {2, 10},
+                       .diagnostics_every = 5,
+                       .writers = {io::make_hdf5_writer}};
+    const fs::path dir = fs::temp_directory_path() / "particula_failed_run";
+    fs::remove_all(dir);
+    run::RunOptions opt;
+    opt.output_dir = dir;
+    opt.progress = false;
+    EXPECT_THROW(run::execute(r, opt), RunError);
+    // Outputs 0 (t = 0) and 1 (t = 2), then the state after step 56, the last finite one.
+    const Snapshot last = io::read_snapshot_hdf5(dir / "snapshot_0002.h5");
+    EXPECT_EQ(last.coordinates.at(0)[0], std::ldexp(1.0, 56));
+    EXPECT_EQ(last.step, 56u);
+    const auto files = run::list_checkpoints(dir);
+    ASSERT_FALSE(files.empty());
+    run::LoadedCheckpoint c = run::read_checkpoint(files.front());
+    EXPECT_EQ(c.driver.steps, 56u);
+    Doubling d(0);
+    d.load_state(*c.method_state);
+    EXPECT_EQ(d.snapshot().coordinates[0][0], std::ldexp(1.0, 56));
+    std::ifstream json(dir / "run.json");
+    std::stringstream text;
+    text << json.rdbuf();
+    EXPECT_NE(text.str().find("\"status\": \"failed\""), std::string::npos) << text.str();
+    EXPECT_NE(text.str().find("\"steps\": 56,"), std::string::npos) << text.str();
+    fs::remove_all(dir);
+}
 
 INSTANTIATE_TEST_SUITE_P(EveryMethodFamily, Restart, ::testing::ValuesIn(cases),
                          [](const auto &info) { return info.param.label; });
