@@ -1,5 +1,6 @@
 // The stepping loop of a run: outputs at the output times, diagnostics, checkpoints, a clean
 // stop on request, and on a failure the last finite state.  See runner.hpp and checkpoint.hpp.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -26,13 +27,15 @@ void check_totals(const std::vector<Total> &totals, Real t, std::size_t step) {
                 fmt::format("total {} is {} at step {}, t = {:.17g}", name, value, step, t));
 }
 
-/// Keeps a copy of the state in memory at every output and every few seconds, so that a
-/// failure can go back to the last finite state: the copy is loaded and stepped again to the
+/// Keeps a copy of the state in memory at the start of every output interval and every few
+/// seconds (at least 50 times the copy's own time, so that copying costs at most 2 %), so that
+/// a failure can go back to the last finite state: the copy is loaded and stepped again to the
 /// step before the one that failed (the steps are deterministic).
 struct GoodState {
     std::string method_state;
     DriverState driver;
     double wall = -1;
+    double interval = 5; ///< seconds between copies
 };
 
 class Driver {
@@ -185,7 +188,7 @@ void Driver::after_step(Real target) {
     }
     if (due)
         checkpoint();
-    else if (m_dir && wall() - m_good.wall > 5)
+    else if (m_dir && wall() - m_good.wall > m_good.interval)
         keep_good_state();
 }
 
@@ -201,9 +204,11 @@ void Driver::checkpoint() {
 
 void Driver::keep_good_state() {
     if (!m_dir) return;
+    const double start = wall();
     io::StateWriter w;
     if (!m_sim.save_state(w)) return;
-    m_good = {w.bytes(), state(), wall()};
+    m_good = {w.bytes(), state(), wall(), 0};
+    m_good.interval = std::max(5.0, 50 * (m_good.wall - start));
 }
 
 /// Back to the last finite state (if the method keeps states), written as the next snapshot
