@@ -2,8 +2,8 @@
 """Checks on run directories for the restart tests.
 
     run_files.py check DIR...       every file in each DIR is complete and readable
-    run_files.py compare [--ignore-case] REF DIR
-                                    DIR holds the same outputs as REF, bit for bit (apart from
+    run_files.py compare [--ignore-case] REF DIR...
+                                    each DIR holds the same outputs as REF, bit for bit (apart from
                                     run metadata: run.json, checkpoints, the wall-clock column;
                                     --ignore-case: and the resolved case, case.toml)
 """
@@ -165,7 +165,9 @@ def main() -> int:
     if sys.argv[1] == "compare":
         ignore = sys.argv[2] == "--ignore-case"
         dirs = sys.argv[3:] if ignore else sys.argv[2:]
-        return 1 if compare(Path(dirs[0]), Path(dirs[1]), ignore) else 0
+        equal = sum(compare(Path(dirs[0]), Path(d), ignore) == 0 for d in dirs[1:])
+        print(f"{equal} of {len(dirs) - 1} runs equal to the reference bit for bit")
+        return 0 if equal == len(dirs) - 1 else 1
     print(__doc__)
     return 2
 

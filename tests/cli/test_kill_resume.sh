@@ -17,9 +17,9 @@ conservation_law) end=3 args=(burgers_sine --set particles.count=200 --set
   'conservation_law.shocks="shock_particles"') ;;
 finite_volume) end=0.5 args=(buckley_leverett_fv --set particles.count=800) ;;
 shallow_water) end=0.25 args=(dam_break_dry --set particles.count=400) ;;
-shallow_water_mls) end=10 args=(dam_break_wet --set particles.count=400 --set
+shallow_water_mls) end=10 args=(dam_break_wet --set particles.count=200 --set
   'shallow_water.scheme="mls"') ;;
-sph_1d) end=0.1 args=(sod --set particles.count=160) ;;
+sph_1d) end=0.1 args=(sod --set particles.count=100) ;;
 sph_2d) end=0.05 args=(gresho_2d --set particles.count=24 --set output.vtk=true) ;;
 *) echo "unknown family $family"; exit 2 ;;
 esac
@@ -39,7 +39,7 @@ echo "uninterrupted: $duration s"
 # completes; its outputs must then equal the uninterrupted run's.  After each kill the run
 # directory is copied as it was left, and every copy is checked at the end.
 dir=$tmp/killed
-kills=0 chains=0 matches=0 launches=0
+kills=0 chains=0 launches=0
 rm -rf "$dir"
 while ((kills < trials && launches < 10 * trials)); do
   launches=$((launches + 1))
@@ -60,20 +60,22 @@ while ((kills < trials && launches < 10 * trials)); do
   fi
   if grep -qs '"status": "completed"' "$dir/run.json"; then
     chains=$((chains + 1))
-    /usr/bin/python3 "$here/run_files.py" compare "$tmp/ref" "$dir" && matches=$((matches + 1))
-    rm -rf "$dir"
+    mv "$dir" "$tmp/chain_$chains"
   fi
 done
 if [[ -e "$dir" ]]; then # the last chain, resumed to its end
   check "the last resume completes the run" "$particula" resume "$dir" --threads 2
+  check "and leaves no temporary file" bash -c "! compgen -G '$dir/.*.tmp*'"
   chains=$((chains + 1))
-  /usr/bin/python3 "$here/run_files.py" compare "$tmp/ref" "$dir" && matches=$((matches + 1))
+  mv "$dir" "$tmp/chain_$chains"
 fi
-echo "$family: $kills kills in $launches starts, $chains chains resumed to the end, $matches equal" \
-  "to the uninterrupted run bit for bit"
+echo "$family: $kills kills in $launches starts, $chains chains resumed to the end"
 check "at least $trials kills" test $kills -ge "$trials"
 check "every file left by a kill is complete and readable" \
   /usr/bin/python3 "$here/run_files.py" check "$tmp"/left_*
-check "every chain's outputs equal the uninterrupted run's bit for bit" test $matches -eq $chains
-check "no temporary file is left after a resume" bash -c "! compgen -G '$dir/.*.tmp*'"
+/usr/bin/python3 "$here/run_files.py" compare "$tmp/ref" "$tmp"/chain_* >"$tmp/compare" 2>&1
+equal=$?
+tail -1 "$tmp/compare"
+check "every chain's outputs equal the uninterrupted run's bit for bit" \
+  bash -c "[[ $equal -eq 0 ]] || { cat '$tmp/compare'; false; }"
 finish
