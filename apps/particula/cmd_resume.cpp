@@ -13,16 +13,16 @@ int cmd_resume(const std::string &run_dir, const CaseOptions &opt, Interrupt &in
     run::ResumedRun resumed = run::prepare_resume(dir, opt.overrides);
     for (const auto &note : resumed.notes) fmt::print(stderr, "particula: note: {}\n", note);
     run::PreparedRun &prepared = resumed.prepared;
-    if (resumed.complete) {
+    // A complete run (killed, perhaps, before its run.json said so) is only closed again.
+    if (resumed.complete)
         fmt::print(stderr,
                    "particula: {} is complete at t = {:.6g}: nothing to run (--set time.end=... "
                    "extends it)\n",
                    dir.string(), prepared.sim->time());
-        return 0;
-    }
-    fmt::print(stderr, "particula: {} resumed from {} at t = {:.6g}, step {} -> {}\n",
-               prepared.config.name(), resumed.checkpoint.filename().string(), prepared.sim->time(),
-               resumed.driver.steps, dir.string());
+    else
+        fmt::print(stderr, "particula: {} resumed from {} at t = {:.6g}, step {} -> {}\n",
+                   prepared.config.name(), resumed.checkpoint.filename().string(),
+                   prepared.sim->time(), resumed.driver.steps, dir.string());
     run::RunOptions options;
     options.output_dir = dir;
     options.threads = opt.threads;

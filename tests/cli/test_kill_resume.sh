@@ -63,8 +63,13 @@ while ((kills < trials && launches < 10 * trials)); do
     mv "$dir" "$tmp/chain_$chains"
   fi
 done
-if [[ -e "$dir" ]]; then # the last chain, resumed to its end
-  check "the last resume completes the run" "$particula" resume "$dir" --threads 2
+if [[ -e "$dir" ]]; then # the last chain, resumed to its end (started again if killed early)
+  if compgen -G "$dir/checkpoint_*.state" >/dev/null; then
+    check "the last resume completes the run" "$particula" resume "$dir" --threads 2
+  else
+    check "the last run, killed before its first checkpoint, runs again" \
+      "$particula" run "${args[@]}" -o "$dir" --threads 2
+  fi
   check "and leaves no temporary file" bash -c "! compgen -G '$dir/.*.tmp*'"
   chains=$((chains + 1))
   mv "$dir" "$tmp/chain_$chains"
