@@ -71,12 +71,13 @@ bool numbered(std::string_view name, std::string_view prefix, std::string_view s
 /// The files a run writes beside case.toml and run.json, by their exact names (a user's own
 /// files, such as snapshot_notes.txt, are none of them): snapshot_NNNN.h5/.csv/.vtu,
 /// snapshots.pvd, the curves exact_NNNN.csv and interpolant_NNNN.csv, plot_NNNN.png and
-/// diagnostics.csv.
+/// diagnostics.csv, and the checkpoints checkpoint_NNNNNN.state.
 bool is_run_output(std::string_view name) {
     for (const char *suffix : {".h5", ".csv", ".vtu"})
         if (numbered(name, "snapshot_", suffix)) return true;
     return numbered(name, "exact_", ".csv") || numbered(name, "interpolant_", ".csv") ||
-           numbered(name, "plot_", ".png") || name == "snapshots.pvd" || name == "diagnostics.csv";
+           numbered(name, "plot_", ".png") || numbered(name, "checkpoint_", ".state") ||
+           name == "snapshots.pvd" || name == "diagnostics.csv";
 }
 
 /// A temporary left by a process that was killed while writing `.NAME.tmpPID` (see
@@ -92,12 +93,13 @@ bool is_stale_temporary(std::string_view name) {
     return is_run_output(target) || target == "run.json" || target == "case.toml";
 }
 
-/// Removes a previous run's outputs and the temporaries of a killed one (the directory lock
-/// is held, so no other run is writing them).
-void remove_previous_outputs(const fs::path &dir) {
+/// Removes the temporaries of a killed run and, unless this run continues the previous one,
+/// that run's outputs (the directory lock is held, so no other run is writing them).
+void remove_previous_outputs(const fs::path &dir, bool keep_outputs) {
     for (const auto &entry : fs::directory_iterator(dir)) {
         const std::string name = entry.path().filename().string();
-        if (entry.is_regular_file() && (is_run_output(name) || is_stale_temporary(name)))
+        if (entry.is_regular_file() &&
+            (is_stale_temporary(name) || (!keep_outputs && is_run_output(name))))
             fs::remove(entry.path());
     }
 }
@@ -130,16 +132,25 @@ DirectoryLock::~DirectoryLock() {
 
 RunDirectory::RunDirectory(fs::path dir, std::string case_name, std::string method,
                            std::string resolved_case, int threads,
-                           const std::vector<io::WriterFactory> &writers, io::UnitSystem units)
+                           const std::vector<io::WriterFactory> &writers, io::UnitSystem units,
+                           const DriverState *resume)
     : m_dir(std::move(dir)),
       m_lock(m_dir), m_info{std::move(method), std::move(case_name), std::move(resolved_case),
                             version(),         git_revision(),       compiler(),
                             std::move(units)},
       m_threads(threads), m_started(now_iso()) {
-    // A previous run's outputs would mix with this one's (with or without its run.json).
-    remove_previous_outputs(m_dir);
+    // A previous run's outputs would mix with this one's (with or without its run.json),
+    // unless this run continues it; temporaries of a killed run are never complete.
+    remove_previous_outputs(m_dir, resume != nullptr);
     io::write_text_atomically(m_dir / "case.toml", m_info.resolved_case);
     for (const io::WriterFactory make : writers) m_writers.push_back(make(m_dir, m_info));
+    if (resume) restore(*resume);
+}
+
+void RunDirectory::restore(const DriverState &state) {
+    m_diagnostics = state.diagnostics;
+    m_snapshots = state.snapshots;
+    for (const auto &writer : m_writers) writer->resume(m_snapshots);
 }
 
 void RunDirectory::write_snapshot(std::size_t index, Snapshot s, std::size_t step) {

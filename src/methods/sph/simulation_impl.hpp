@@ -145,6 +145,21 @@ public:
                 view(fields::smoothing_lengths, m_solver.h().data(), 1, false)};
     }
 
+    bool save_state(io::StateWriter &w) const override {
+        if constexpr (requires { m_solver.save_state(w); }) {
+            m_solver.save_state(w);
+            return true;
+        } else {
+            return false; // a distributed run writes no checkpoints yet
+        }
+    }
+    void load_state(io::StateReader &r) override {
+        if constexpr (requires { m_solver.load_state(r); })
+            m_solver.load_state(r);
+        else
+            Simulation::load_state(r);
+    }
+
     const Engine &solver() const { return m_solver; }
 
 private:
