@@ -181,8 +181,8 @@ void Driver::after_step(Real target) {
         auto totals = m_sim.totals(); // summed over the ranks of a distributed run
         check_totals(totals, m_sim.time(), steps);
         if (m_dir)
-            m_dir->add_diagnostics(m_sim.time(), steps, m_last_dt, m_sim.particle_count(),
-                                   totals, wall());
+            m_dir->add_diagnostics(m_sim.time(), steps, m_last_dt, m_sim.particle_count(), totals,
+                                   wall());
     }
     if (m_stop_at_step != no_limit) return; // replaying: no checkpoints, no progress
     m_progress.update(m_sim.time(), steps);

@@ -23,6 +23,39 @@ auto &heap_of(Queue &q) {
 
 } // namespace
 
+void ParticleSolver::save_shocks(io::StateWriter &w) const {
+    std::vector<ShockFixed> fixed;
+    std::vector<Characteristic> absorbed;
+    for (const ShockParticle &s : m_sp) {
+        fixed.push_back(
+            {s.left, s.right, s.w0, s.t0, s.rate, s.absorbed_left.size(), s.absorbed_right.size()});
+        absorbed.insert(absorbed.end(), s.absorbed_left.begin(), s.absorbed_left.end());
+        absorbed.insert(absorbed.end(), s.absorbed_right.begin(), s.absorbed_right.end());
+    }
+    w.array("cl.shock_particles", fixed);
+    w.array("cl.shock_absorbed", absorbed);
+}
+
+void ParticleSolver::load_shocks(io::StateReader &r) {
+    const auto fixed = r.array<ShockFixed>("cl.shock_particles");
+    const auto absorbed = r.array<Characteristic>("cl.shock_absorbed");
+    m_sp.clear();
+    std::size_t k = 0;
+    for (const ShockFixed &f : fixed) {
+        if (k + f.absorbed_left + f.absorbed_right > absorbed.size())
+            throw InputError("conservation_law: the checkpoint's shock particles are damaged");
+        ShockParticle s{f.left, f.right, {}, {}, f.w0, f.t0, f.rate};
+        const auto at = [&](std::size_t n) { return absorbed.begin() + std::ptrdiff_t(n); };
+        s.absorbed_left.assign(at(k), at(k + f.absorbed_left));
+        k += f.absorbed_left;
+        s.absorbed_right.assign(at(k), at(k + f.absorbed_right));
+        k += f.absorbed_right;
+        m_sp.push_back(std::move(s));
+    }
+    if (k != absorbed.size())
+        throw InputError("conservation_law: the checkpoint's shock particles are damaged");
+}
+
 void ParticleSolver::save_state(io::StateWriter &w) const {
     w.value("cl.time", m_t);
     w.array("cl.X", m_X);
@@ -34,7 +67,7 @@ void ParticleSolver::save_state(io::StateWriter &w) const {
     w.array("cl.alive", m_alive);
     w.array("cl.shock", m_shock);
     w.array("cl.kind", m_kind);
-    w.array("cl.shock_particles", m_sp);
+    save_shocks(w);
     w.array("cl.shock_x", m_sx);
     w.array("cl.shock_x_time", m_sx_t);
     w.array("cl.shock_x_epoch", m_sx_epoch);
@@ -77,7 +110,7 @@ void ParticleSolver::load_state(io::StateReader &r) {
     r.array_into("cl.alive", m_alive, slots);
     r.array_into("cl.shock", m_shock, slots);
     r.array_into("cl.kind", m_kind);
-    r.array_into("cl.shock_particles", m_sp);
+    load_shocks(r);
     r.array_into("cl.shock_x", m_sx);
     r.array_into("cl.shock_x_time", m_sx_t);
     r.array_into("cl.shock_x_epoch", m_sx_epoch);

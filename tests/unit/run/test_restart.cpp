@@ -33,6 +33,9 @@ struct RestartCase {
     std::string label;
     std::string file;
     std::vector<std::string> set;
+    /// The earliest saved step that must continue bit for bit (individual SPH time steps: a
+    /// state saved before the first step does not yet, see docs/reliability.md).
+    std::size_t first_step = 0;
 };
 
 std::ostream &operator<<(std::ostream &os, const RestartCase &c) { return os << c.label; }
@@ -97,6 +100,7 @@ TEST_P(Restart, ContinuesBitForBitFromAnySavedStep) {
     const std::string end_snapshot = snapshot_bytes(a.sim->snapshot());
     for (const std::size_t k : {std::size_t(0), std::size_t(1), n / 3, 2 * n / 3 + 1})
         for (const int threads : {1, 2}) {
+            if (k < c.first_step) continue;
             SCOPED_TRACE(testing::Message()
                          << "saved at step " << k << " of " << n << ", " << threads << " threads");
             omp_set_num_threads(threads);
@@ -151,6 +155,11 @@ const std::vector<RestartCase> cases = {
     {"sph_1d", "sod", {"particles.count=80", "time.end=0.05"}},
     {"sph_2d", "gresho_2d", {"particles.count=16", "time.end=0.05"}},
     {"sph_3d", "sedov_3d", {"particles.count=10", "time.end=0.008"}},
+    // sedov_3d steps on individual time-step bins; a 2D blast with them too:
+    {"sph_2d_individual",
+     "sedov_2d",
+     {"particles.count=24", "time.end=0.01", "sph.time_steps=\"individual\""},
+     1},
 };
 
 /// x doubles every step of 0.1; step `fail` makes it NaN (and throws, as the methods do).

@@ -189,6 +189,15 @@ private:
     Characteristic right_end(std::size_t i) const;
     /// W(now) = w and W's rate from the ghosts s.left, s.right (after a change of ghosts).
     void restart_shock(ShockParticle &s, Real w) const;
+    /// A shock particle in a checkpoint without its absorbed ghosts, which follow it.
+    struct ShockFixed {
+        Characteristic left, right;
+        Real w0, t0, rate;
+        std::size_t absorbed_left, absorbed_right;
+    };
+    /// The shock particles in a checkpoint, with their absorbed ghosts (particle_solver_state.cpp).
+    void save_shocks(io::StateWriter &w) const;
+    void load_shocks(io::StateReader &r);
     Real shock_area(std::size_t i, Real x, Real t) const; ///< W(x) at time t
     Real shock_position(std::size_t i, Real t) const;
     /// +1 where the state left of S at x exceeds the right one (W decreases), else -1.

@@ -136,6 +136,12 @@ public:
                 flat.insert(flat.end(), list.begin(), list.end());
             }
         w.array("sph.verlet_lists", flat);
+        // Individual time steps rebuild lists one by one: the drift bound of each, and the
+        // storage's size, which decides the next full rebuild (old lists included).
+        w.array("sph.verlet_drift", m_vl_drift);
+        w.array("sph.verlet_x_last", m_x_last);
+        w.value("sph.verlet_storage", std::array<std::size_t, 2>{stored(), m_built});
+        w.value("sph.verlet_drift_sum", m_drift);
     }
     /// Restores what save_lists wrote, all lists in the first thread's storage.
     void load_lists(io::StateReader &r) {
@@ -156,6 +162,14 @@ public:
         }
         if (m_verlet_valid && (begin != m_vl[0].size() || m_x_ref.size() != n))
             throw InputError("sph: the checkpoint's Verlet lists do not match their counts");
+        r.array_into("sph.verlet_drift", m_vl_drift);
+        r.array_into("sph.verlet_x_last", m_x_last);
+        const auto storage = r.value<std::array<std::size_t, 2>>("sph.verlet_storage");
+        if (storage[0] < m_vl[0].size())
+            throw InputError("sph: the checkpoint's Verlet storage is smaller than its lists");
+        m_vl[0].resize(storage[0], 0); // the old lists' place, as the saved run held it
+        m_built = storage[1];
+        m_drift = r.value<Real>("sph.verlet_drift_sum");
     }
 
     /// At the start of a thread's share of the density loop.

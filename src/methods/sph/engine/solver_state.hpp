@@ -2,6 +2,7 @@
 // Checkpoints of the SPH solver: every column of engine::Particles (walked by for_each_column,
 // so that a new column is saved with the others), the Verlet lists of the neighbour cache, and
 // the scalars that carry from step to step.  Included by solver.hpp after the class.
+#include <array>
 #include <cstddef>
 #include <string>
 
@@ -26,6 +27,9 @@ void Solver<D, K, S>::save_state(io::StateWriter &w) const {
     w.value("sph.h_fixed", m_h_fixed);
     w.value("sph.sort_pending", m_sort_pending);
     w.value("sph.rho_evolved", m_rho_evolved);
+    w.value("sph.work", std::array<std::size_t, 2>{m_updates, m_lists_refreshed});
+    m_bins.save_state(w);
+    w.array("sph.source", m_source); // the first step of a block walks it before rebuilding it
 }
 
 template <int D, class K, class S>
@@ -48,7 +52,11 @@ void Solver<D, K, S>::load_state(io::StateReader &r) {
     m_h_fixed = r.value<Real>("sph.h_fixed");
     m_sort_pending = r.value<bool>("sph.sort_pending");
     m_rho_evolved = r.value<bool>("sph.rho_evolved");
-    m_source.clear();
+    const auto work = r.value<std::array<std::size_t, 2>>("sph.work");
+    m_updates = work[0];
+    m_lists_refreshed = work[1];
+    m_bins.load_state(r);
+    r.array_into("sph.source", m_source);
 }
 
 } // namespace particula::sph

@@ -12,6 +12,7 @@
 // at the next tick of the bin allowed, with its opening kick and drift redone for the shorter
 // step.  The columns of the state are in Particles (bin, tick_begin, tick_length, active).
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -23,6 +24,7 @@
 #include "engine/common.hpp"
 #include "engine/particles.hpp"
 #include "engine/time_step.hpp"
+#include "particula/io/state.hpp"
 #include "particula/methods/sph/settings.hpp"
 
 namespace particula::sph::engine {
@@ -33,6 +35,20 @@ public:
     explicit TimeBins(const Settings &set)
         : m_set(set), m_top(std::max(set.time_bins, 1) - 1),
           m_spread(set.limiter > 0 ? std::countr_zero(unsigned(set.limiter)) : -1) {}
+
+    /// The block's clock, for a checkpoint (the bins themselves are particle columns).
+    void save_state(io::StateWriter &w) const {
+        w.value("sph.bins.clock", std::array<Real, 4>{m_t0, m_t_stop, m_length, m_tick});
+        w.value("sph.bins.now", m_now);
+    }
+    void load_state(io::StateReader &r) {
+        const auto clock = r.value<std::array<Real, 4>>("sph.bins.clock");
+        m_t0 = clock[0];
+        m_t_stop = clock[1];
+        m_length = clock[2];
+        m_tick = clock[3];
+        m_now = r.value<std::int64_t>("sph.bins.now");
+    }
 
     /// Whether a block is under way (some particle's step ends before the block does).
     bool open() const { return m_now < ticks(); }
