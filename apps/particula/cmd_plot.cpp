@@ -32,14 +32,16 @@ int run_plot_script(const std::string &script, const std::vector<std::string> &a
     return 0;
 }
 
-int plot_run_directory(const std::filesystem::path &dir) {
-    return run_plot_script("particula_plot.py", {dir.string()}, "plotting");
+int plot_run_directory(const std::filesystem::path &dir, const std::string &fields) {
+    std::vector<std::string> args = {dir.string()};
+    if (!fields.empty()) args.insert(args.end(), {"--fields", fields});
+    return run_plot_script("particula_plot.py", args, "plotting");
 }
 
-int cmd_plot(const std::string &run_dir) {
+int cmd_plot(const std::string &run_dir, const std::string &fields) {
     if (!std::filesystem::is_regular_file(std::filesystem::path(run_dir) / "run.json"))
         throw InputError(fmt::format("{}: not a run directory (no run.json)", run_dir));
-    return plot_run_directory(run_dir);
+    return plot_run_directory(run_dir, fields);
 }
 
 } // namespace particula::cli

@@ -24,7 +24,7 @@ int run_plot_script(const std::string &script, const std::vector<std::string> &a
                     const std::string &what);
 
 /// Run the plot script over a run directory; returns 0 or 1 as run_plot_script.
-int plot_run_directory(const std::filesystem::path &dir);
+int plot_run_directory(const std::filesystem::path &dir, const std::string &fields = {});
 
 /// What the SIGINT/SIGTERM handler tells the program. While `polled` is false (setting up, a
 /// verify or convergence study, a plot) a signal ends the program at once with 128 + signal, as
@@ -44,7 +44,7 @@ int cmd_run(const CaseOptions &opt, bool plot, Interrupt &interrupt);
 int cmd_resume(const std::string &run_dir, const CaseOptions &opt, Interrupt &interrupt);
 int cmd_verify(const CaseOptions &opt);
 int cmd_convergence(const CaseOptions &opt, int levels);
-int cmd_plot(const std::string &run_dir);
+int cmd_plot(const std::string &run_dir, const std::string &fields);
 /// Every key of `method` as a commented case file (the methods when empty); `names_only`: one
 /// key name per line (without METHOD: the driver's keys).
 int cmd_keys(const std::string &method, bool names_only);

@@ -126,6 +126,10 @@ int main(int argc, char **argv) {
         ->check(CLI::Range(2, 12));
     auto *plot_cmd = app.add_subcommand("plot", "plot the snapshots of a run directory (PNG)");
     plot_cmd->add_option("run_dir", run_dir, "run directory")->required();
+    std::string plot_fields;
+    plot_cmd->add_option("--fields", plot_fields,
+                         "fields to draw, comma separated (for example rho,p; in 2D and 3D the "
+                         "first is the map)");
     std::string keys_method;
     bool key_names = false;
     auto *keys_cmd = app.add_subcommand(
@@ -160,7 +164,7 @@ int main(int argc, char **argv) {
         if (app.got_subcommand(resume_cmd)) return cli::cmd_resume(run_dir, opt, g_interrupt);
         if (app.got_subcommand(verify_cmd)) return cli::cmd_verify(opt);
         if (app.got_subcommand(conv_cmd)) return cli::cmd_convergence(opt, levels);
-        if (app.got_subcommand(plot_cmd)) return cli::cmd_plot(run_dir);
+        if (app.got_subcommand(plot_cmd)) return cli::cmd_plot(run_dir, plot_fields);
         if (app.got_subcommand(keys_cmd)) return cli::cmd_keys(keys_method, key_names);
     } catch (const InputError &e) {
         // Every rank of a distributed run refuses the same input: reported once.

@@ -12,6 +12,9 @@ check "plot_0001.png in it" test -s "$run_dir/plot_0001.png"
 rm -f "$run_dir"/plot_*.png
 check "particula plot of it" "$particula" plot "$run_dir"
 check "plot_0000.png again" test -s "$run_dir/plot_0000.png"
+rm -f "$run_dir"/plot_*.png
+check "particula plot --fields rho" "$particula" plot "$run_dir" --fields rho
+check "plot_0000.png of rho" test -s "$run_dir/plot_0000.png"
 check "convergence into $conv_dir" "$particula" convergence continuity_sine --levels 2 \
   --output "$conv_dir"
 check "convergence.png in it" test -s "$conv_dir/convergence.png"
