@@ -24,17 +24,18 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::string_view magic = "particula checkpoint 1\n";
-constexpr std::string_view prefix = "checkpoint_";
-constexpr std::string_view suffix = ".state";
+constexpr std::string_view checkpoint_prefix = "checkpoint_";
+constexpr std::string_view checkpoint_suffix = ".state";
 
 /// The number of a checkpoint file, or 0 for any other name.
 std::uint64_t sequence_of(const fs::path &file) {
     const std::string name = file.filename().string();
-    if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
-        !name.ends_with(suffix))
+    if (name.size() <= checkpoint_prefix.size() + checkpoint_suffix.size() ||
+        name.rfind(checkpoint_prefix, 0) != 0 || !name.ends_with(checkpoint_suffix))
         return 0;
     const std::string digits =
-        name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+        name.substr(checkpoint_prefix.size(),
+                    name.size() - checkpoint_prefix.size() - checkpoint_suffix.size());
     if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
         return 0;
     return std::strtoull(digits.c_str(), nullptr, 10);
@@ -126,7 +127,7 @@ CheckpointEvery parse_checkpoint_every(const std::string &text) {
 }
 
 std::string checkpoint_name(std::uint64_t sequence) {
-    return fmt::format("{}{:06d}{}", prefix, sequence, suffix);
+    return fmt::format("{}{:06d}{}", checkpoint_prefix, sequence, checkpoint_suffix);
 }
 
 std::vector<fs::path> list_checkpoints(const fs::path &dir) {
