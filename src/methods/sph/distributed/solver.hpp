@@ -170,14 +170,7 @@ Solver<D, K>::Solver(InitialData<D> init, const Settings &settings)
         m_h_fixed = global_median_h();
     }
     compute_forces();
-    m_rho_evolved = m_set.density == Density::continuity;
-    if (m_rho_evolved) {
-        m_p.drho.resize(m_own);
-        for (std::size_t i = 0; i < m_own; ++i)
-            m_p.drho[i] = -m_p.rho[i] * m_p.omega[i] * m_p.divv[i];
-    }
-    if (m_set.viscosity_switch == ViscositySwitch::cullen_dehnen)
-        m_p.divv_old.assign(m_p.divv.begin(), m_p.divv.end());
+    m_rho_evolved = engine::start_rates(m_set, m_p, m_own);
     check_finite();
 }
 

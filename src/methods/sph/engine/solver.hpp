@@ -169,15 +169,7 @@ Solver<D, K, S>::Solver(InitialData<D> init, const Settings &settings)
         m_h_fixed = engine::median_h(m_p, m_n);
     }
     compute_forces(); // the first density by summation, also with the continuity equation
-    m_rho_evolved = m_set.density == Density::continuity;
-    if (m_rho_evolved) {
-        // drho/dt = -rho div v of the first sum.
-        m_p.drho.resize(m_n);
-        for (std::size_t i = 0; i < m_n; ++i)
-            m_p.drho[i] = -m_p.rho[i] * m_p.omega[i] * m_p.divv[i];
-    }
-    if (m_set.viscosity_switch == ViscositySwitch::cullen_dehnen)
-        m_p.divv_old.assign(m_p.divv.begin(), m_p.divv.end());
+    m_rho_evolved = engine::start_rates(m_set, m_p, m_n);
     check_finite();
 }
 

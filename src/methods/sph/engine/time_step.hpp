@@ -56,6 +56,21 @@ void kick_drift(Particles<D> &p, std::size_t n, Real dt, bool evolve_e,
     }
 }
 
+/// After the first density sum and forces of the n real particles: the rates the first step
+/// starts from (drho/dt = -rho div v with the continuity equation; the div v the Cullen-Dehnen
+/// switch differentiates in time).  Returns whether rho follows the continuity equation.
+template <int D>
+bool start_rates(const Settings &set, Particles<D> &p, std::size_t n) {
+    const bool continuity = set.density == Density::continuity;
+    if (continuity) {
+        p.drho.resize(n);
+        for (std::size_t i = 0; i < n; ++i) p.drho[i] = -p.rho[i] * p.omega[i] * p.divv[i];
+    }
+    if (set.viscosity_switch == ViscositySwitch::cullen_dehnen)
+        p.divv_old.assign(p.divv.begin(), p.divv.end());
+    return continuity;
+}
+
 /// With the continuity equation: rho to the half step and predicted at the end of the step
 /// (as e is), from the last drho/dt.
 template <int D>
