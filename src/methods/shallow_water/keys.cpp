@@ -214,18 +214,22 @@ std::vector<Key> stepping_keys() {
             .default_by(by_kind<std::string>("dam_break", vnr, "none"),
                         "von_neumann_richtmyer for dam_break, else none")
             .doc("artificial viscosity (pair pressure Q = h (C_q du^2 + C_l c |du|))"),
-        Key::real("viscosity.linear", d.viscosity_linear, Bounds::between(0, 10))
+        Key::real("viscosity.linear", 1.0, Bounds::between(0, 10))
             .doc("C_l")
             .used_unless("viscosity.model", {"none"}),
         Key::real("viscosity.quadratic", d.viscosity_quadratic, Bounds::between(0, 10))
             .doc("C_q")
             .used_unless("viscosity.model", {"none"}),
+        Key::real("viscosity.riemann", std::nullopt, Bounds::between(0, 10))
+            .default_by(by_kind("dam_break", 1.0, 0.0), "1 for dam_break, else 0")
+            .doc("acoustic Riemann dissipation between neighbours on the jumps left by "
+                 "MLS-slope reconstructions, times this (0: off; 1: full)"),
         Key::real("particles.insert_gap", std::nullopt, Bounds::non_negative())
             .default_by(by_kind("dam_break", 2.5, 0.0), "2.5 for dam_break, else 0")
             .doc("insert a particle into every gap wider than this, in initial spacings "
                  "(0: off; else at least twice particles.merge_gap)"),
         Key::real("particles.merge_gap", std::nullopt, Bounds::non_negative())
-            .default_by(by_kind("dam_break", 0.2, 0.0), "0.2 for dam_break, else 0")
+            .default_by(by_kind("dam_break", 0.1, 0.0), "0.1 for dam_break, else 0")
             .doc("merge the two particles of every gap narrower than this, in initial "
                  "spacings (0: off)"),
     };

@@ -184,6 +184,8 @@ void Solver::rhs(const std::vector<Real> &y, std::vector<Real> &dydt) {
     const Real g = m_opt.gravity;
     build_extended(y);
     dydt.resize(3 * n);
+    m_ux.resize(n);
+    m_etax.resize(n);
     const std::size_t ne = m_ex.size();
     // The fits are independent: threads share the particles, each with its own work arrays, and
     // every particle's result is the same whatever the thread count. A thread per
@@ -218,6 +220,8 @@ void Solver::rhs(const std::vector<Real> &y, std::vector<Real> &dydt) {
                 ux = 0;
                 for (std::size_t k = 0; k < wu.size(); ++k) ux += wu_g[k] * m_eu[wu.first + k];
             }
+            m_ux[i] = ux;
+            m_etax[i] = etax;
             dydt[i] = y[2 * n + i];
             dydt[n + i] = -y[n + i] * ux;
             dydt[2 * n + i] = -g * etax;
@@ -227,6 +231,7 @@ void Solver::rhs(const std::vector<Real> &y, std::vector<Real> &dydt) {
         }
     }
     if (error) std::rethrow_exception(error);
+    if (m_opt.riemann_dissipation > 0) riemann_dissipation(y, dydt);
     if (!m_opt.viscosity) return;
 
     // Von Neumann-Richtmyer viscous pressure between neighbouring particles that approach
@@ -247,6 +252,59 @@ void Solver::rhs(const std::vector<Real> &y, std::vector<Real> &dydt) {
             hbar * (m_opt.viscosity_quadratic * du * du - m_opt.viscosity_linear * cbar * du);
         if (a_real) dydt[2 * n + a] -= Q / m_m[a];
         if (b_real) dydt[2 * n + b] += Q / m_m[b];
+    }
+}
+
+namespace {
+Real minmod(Real a, Real b) { return a * b <= 0 ? 0 : (std::abs(a) < std::abs(b) ? a : b); }
+} // namespace
+
+void Solver::riemann_dissipation(const std::vector<Real> &y, std::vector<Real> &dydt) const {
+    // Between neighbours a, b the acoustic Riemann solver (impedance h c) adds to the mean
+    // pressure p_d = -(h c / 2) [u] and to the mean interface velocity u_d = -(g / 2c) [eta],
+    // [.] the jump at the midpoint left by the linear reconstructions of each side with its MLS
+    // slope, limited by the neighbour difference (minmod).  In smooth flow the jumps are of the
+    // order of s^2 times the curvature; at a bore they are the jump itself.  p_d pushes the pair
+    // apart (momentum exact); u_d moves the face between them, which changes the lengths D and
+    // so the depth labels, h' = -(h / D) (u_d,right - u_d,left).  A lake at rest has no jumps.
+    const std::size_t n = y.size() / 3, ne = m_ex.size();
+    const Real g = m_opt.gravity, kappa = m_opt.riemann_dissipation;
+    const bool periodic = m_opt.boundary == Boundary::periodic;
+    auto slope = [&](std::size_t p, bool of_u) {
+        const std::size_t i = m_esrc[p];
+        const bool mirror = !periodic && m_epos[i] != p;
+        return of_u ? m_ux[i] : (mirror ? -m_etax[i] : m_etax[i]);
+    };
+    auto length = [&](std::size_t p) {
+        if (p > 0 && p + 1 < ne && !m_edry[p - 1] && !m_edry[p + 1])
+            return 0.5 * (m_ex[p + 1] - m_ex[p - 1]);
+        const std::size_t i = m_esrc[p];
+        return y[n + i] > 0 ? m_m[i] / y[n + i] : std::numeric_limits<Real>::infinity();
+    };
+    for (std::size_t p = 0; p + 1 < ne; ++p) {
+        if (m_edry[p] || m_edry[p + 1]) continue;
+        const std::size_t a = m_esrc[p], b = m_esrc[p + 1];
+        const bool a_real = m_epos[a] == p, b_real = m_epos[b] == p + 1;
+        if (!a_real && !b_real) continue;
+        const Real s = m_ex[p + 1] - m_ex[p];
+        const Real du = m_eu[p + 1] - m_eu[p], deta = m_eeta[p + 1] - m_eeta[p];
+        const Real ju =
+            du - 0.5 * minmod(slope(p, true) * s, du) - 0.5 * minmod(slope(p + 1, true) * s, du);
+        const Real jeta = deta - 0.5 * minmod(slope(p, false) * s, deta) -
+                          0.5 * minmod(slope(p + 1, false) * s, deta);
+        const Real hbar = 0.5 * (std::max(m_eh[p], Real(0)) + std::max(m_eh[p + 1], Real(0)));
+        if (!(hbar > 0)) continue;
+        const Real cbar = std::sqrt(g * hbar);
+        const Real pd = -kappa * 0.5 * hbar * cbar * ju;
+        const Real ud = -kappa * 0.5 * g / cbar * jeta;
+        if (a_real) {
+            dydt[2 * n + a] -= pd / m_m[a];
+            dydt[n + a] -= y[n + a] / length(p) * ud;
+        }
+        if (b_real) {
+            dydt[2 * n + b] += pd / m_m[b];
+            dydt[n + b] += y[n + b] / length(p + 1) * ud;
+        }
     }
 }
 

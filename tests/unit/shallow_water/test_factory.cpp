@@ -141,7 +141,7 @@ velocity = "1"
 }
 
 // Defaults that depend on other choices come from the key table: the MLS weight's own alpha,
-// the stencil size of the order, and the dam break's viscosity and gap sizes.
+// the stencil size of the order, and the dam break's viscosity, dissipation and gap sizes.
 TEST(ShallowWaterFactory, DefaultsFollowTheChoices) {
     auto cfg = io::Config::from_string(
         base + "[initial]\ndepth = \"1 + 0.1*sin(2*pi*x)\"\n", "base.toml",
@@ -154,7 +154,9 @@ TEST(ShallowWaterFactory, DefaultsFollowTheChoices) {
         "dam.toml", {"shallow_water.scheme=mls"});
     make_shallow_water(dam);
     EXPECT_EQ(dam.resolved_real("particles.insert_gap"), 2.5);
-    EXPECT_EQ(dam.resolved_real("particles.merge_gap"), 0.2);
+    EXPECT_EQ(dam.resolved_real("particles.merge_gap"), 0.1);
+    EXPECT_EQ(dam.resolved_real("viscosity.riemann"), 1.0);
+    EXPECT_EQ(dam.resolved_real("viscosity.linear"), 1.0);
     EXPECT_EQ(dam.resolved_real("initial.smoothing"), 1.0); // both sides wet
     EXPECT_NE(dam.resolved_toml().find("model = \"von_neumann_richtmyer\""), std::string::npos)
         << dam.resolved_toml();

@@ -56,6 +56,10 @@ struct Options {
     /// C_l in the pair pressure Q = h (C_q du^2 + C_l c |du|) for du = u_right - u_left < 0
     Real viscosity_linear = 0.5;
     Real viscosity_quadratic = 1.0; ///< C_q
+    /// > 0: the dissipation of the acoustic Riemann solver between neighbouring particles, on
+    /// the jumps of u and eta left by limited linear reconstructions with the MLS slopes, times
+    /// this factor (1: the full acoustic dissipation)
+    Real riemann_dissipation = 0;
 
     Real max_gap = 0; ///< > 0: insert a particle into every gap wider than this
     Real min_gap = 0; ///< > 0: merge the two particles of every gap narrower than this
@@ -127,9 +131,11 @@ private:
     void merge_close();
     void insert_into_gaps();
     void check_finite() const;
+    void riemann_dissipation(const std::vector<Real> &y, std::vector<Real> &dydt) const;
 
     Options m_opt;
     std::vector<Real> m_x, m_h, m_u, m_m;
+    std::vector<Real> m_ux, m_etax; // the MLS slopes of the last rhs, per particle
     std::vector<ParticleId> m_id;
     ParticleId m_next_id = 1;
     std::function<Real(Real)> m_bed;
