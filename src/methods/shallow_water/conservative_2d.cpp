@@ -291,4 +291,13 @@ Real ConservativeSolver2D::depth_integral() const {
     return s;
 }
 
+Real ConservativeSolver2D::scatter_depth(const Vec2 &p) const {
+    Real h = 0;
+    m_cells.for_each_neighbour(p, support * m_lmax, [&](std::size_t j, const Vec2 &, Real d2) {
+        const std::size_t s = m_src[j];
+        h += m_V[s] * Kernel::w(std::sqrt(d2), m_l[s]);
+    });
+    return h;
+}
+
 } // namespace particula::shallow_water

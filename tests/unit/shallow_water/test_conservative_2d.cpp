@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "particula/core/error.hpp"
@@ -133,6 +134,37 @@ TEST(ShallowWater2D, LakeAtRestOverABumpStaysFlat) {
         EXPECT_LT(dx, 1e-12);
         EXPECT_LT(dv, 1e-12);
         EXPECT_GT(s.time(), 0.05);
+    }
+}
+
+/// The scatter-form depth integrated over the unit square by the midpoint rule on m x m points.
+Real scatter_integral(const ConservativeSolver2D &s, std::size_t m) {
+    Real sum = 0;
+    const Real d = 1.0 / Real(m);
+    for (std::size_t j = 0; j < m; ++j)
+        for (std::size_t i = 0; i < m; ++i)
+            sum += s.scatter_depth({(Real(i) + 0.5) * d, (Real(j) + 0.5) * d});
+    return sum * d * d;
+}
+
+// The reconstructed depth of the 2D particles is the scatter-form kernel sum; its integral is
+// sum V_j exactly (each kernel integrates to one, the walls' mirrors return what crosses them).
+// Measured by quadrature, which converges to it as the grid refines (the kernel is C2, so the
+// midpoint rule's error falls fast); the particles' own measure sum h_i a_i (gather form) does
+// not: it is off by the interpolation error once the particles have moved.
+TEST(ShallowWater2D, ScatterDepthIntegratesToTheVolume) {
+    for (Boundary b : {Boundary::wall, Boundary::periodic}) {
+        ConservativeSolver2D s = basin(b, b);
+        for (int k = 0; k < 150; ++k) s.step(1e9);
+        const Real mass = s.totals().mass;
+        const Real coarse = scatter_integral(s, 96), fine = scatter_integral(s, 384);
+        const Real gather = s.depth_integral();
+        EXPECT_LT(std::abs(fine / mass - 1), 1e-9) << "periodic " << (b == Boundary::periodic);
+        EXPECT_LT(std::abs(fine / mass - 1), std::abs(coarse / mass - 1) + 1e-15);
+        std::printf("%s: scatter integral - V at 96^2, 384^2 points: %.2e, %.2e relative; "
+                    "sum h_i a_i - V: %.2e\n",
+                    b == Boundary::wall ? "walls" : "periodic", coarse / mass - 1, fine / mass - 1,
+                    gather / mass - 1);
     }
 }
 

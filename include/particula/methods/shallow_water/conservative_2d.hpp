@@ -95,6 +95,11 @@ public:
     Totals2D totals() const;
     /// sum_i h_i a_i: the depth integrated over the particles' areas.
     Real depth_integral() const;
+    /// The depth field in scatter form, h(p) = sum_j V_j W(p - x_j, l_j) (mirror particles
+    /// included): its integral over the domain is sum_j V_j exactly, each kernel integrating to
+    /// one (the part of a kernel beyond a wall is the part of its mirror inside).  The particles'
+    /// depths() are the gather form, with each particle's own l_i in every term.
+    Real scatter_depth(const Vec2 &p) const;
     /// Momentum given to the water by the walls and by the bed since t = 0.
     const Vec2 &wall_impulse() const { return m_wall_impulse; }
     const Vec2 &bed_impulse() const { return m_bed_impulse; }
