@@ -11,9 +11,10 @@
 namespace particula::sph::engine {
 
 /// A pair loop (density, forces) takes one thread per this many neighbour pairs: at some ten
-/// nanoseconds a pair, about a millisecond of work, so that a fork, a barrier and a thread
-/// descheduled by other work on the machine cost little beside it.
-inline constexpr std::size_t pairs_per_thread = 100000;
+/// nanoseconds a pair, about half a millisecond of work, so that a fork, a barrier and a
+/// thread descheduled by other work on the machine cost little beside it, while the steps of
+/// a few thousand active particles (individual time steps) still take two threads.
+inline constexpr std::size_t pairs_per_thread = 50000;
 /// The neighbours of a particle within the kernel support at the usual smoothing length
 /// (h = 1.2 spacings, support 2 h): 2 * 2.4 in 1D, pi * 2.4^2 in 2D, 4/3 pi * 2.4^3 in 3D.
 template <int D>

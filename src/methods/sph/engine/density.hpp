@@ -53,6 +53,9 @@ public:
         stats.lists_rebuilt = stats.lists_rebuilt || m_plan.rebuild;
         stats.lists_reused = stats.lists_reused || m_plan.reuse;
         m_search_h = search_h;
+        // Individual steps: the force loop's reach is covered too (see gather).
+        m_force_reach =
+            m_set.time_steps == TimeSteps::individual ? K::support * gather_factor * h_cell : 0;
         m_cache.build_walk(m_n);
         if (!all_active) m_cache.restrict_walk(m_p.active);
         const std::size_t count = m_cache.walk_size();
@@ -101,22 +104,27 @@ private:
     Real first_gather_radius(std::size_t i) const {
         return K::support * std::min(gather_factor * m_p.h[i], m_search_h);
     }
-    /// Bound on the displacement of any particle since particle i's Verlet list was built.
-    Real list_drift(std::size_t i) const {
-        return m_plan.lazy ? m_cache.drift_since_built(i) : m_plan.max_disp;
+    /// How far inside its radius particle i's Verlet list is complete: twice the largest
+    /// displacement since the lists were built, or in a lazy step the bound of refresh_lists.
+    Real list_slack(std::size_t i) const {
+        return m_plan.lazy ? m_cache.lazy_slack[i] : 2 * m_plan.max_disp;
     }
     bool list_covers(std::size_t i, Real radius) const {
-        return (radius + 2 * list_drift(i)) * (1 + Real(1e-12)) <= m_cache.verlet_radius(i);
+        return (radius + list_slack(i)) * (1 + Real(1e-12)) <= m_cache.verlet_radius(i);
     }
 
-    /// Before the density loop of a lazy step (VerletPlan::lazy): a new list for each walked
-    /// particle whose list no longer covers its first gather (built here, apart from the loop
-    /// that reads the lists, as the storage of a thread may move when it grows).
-    /// Returns how many lists were built.
+    /// Before the density loop of a lazy step (VerletPlan::lazy): each walked particle's
+    /// slack (NeighbourCache::list_slack), and a new list for each one whose list no longer
+    /// covers its first gather (built here, apart from the loop that reads the lists, as the
+    /// storage of a thread may move when it grows).  A new list reaches the skin beyond the
+    /// gather plus the longest path near it, so that it lasts until the paths there grow by a
+    /// skin; where that path exceeds two skins, no list (a cell-list query).  Returns how many
+    /// lists were built.
     std::size_t refresh_lists() {
         const std::uint32_t *walk = m_cache.walk();
         const auto count = static_cast<std::ptrdiff_t>(m_cache.walk_size());
         const int chunk = NeighbourCache<D, S>::pair_chunk(m_cache.walk_size());
+        const Real skin = m_cache.skin();
         std::size_t built = 0;
 #pragma omp parallel reduction(+ : built) num_threads(pair_loop_threads <D>(m_cache.walk_size()))
         {
@@ -125,9 +133,19 @@ private:
             for (std::ptrdiff_t k = 0; k < count; ++k) {
                 const std::size_t i = walk[k];
                 const Real radius = first_gather_radius(i);
+                Real &slack = m_cache.lazy_slack[i];
+                slack = m_cache.verlet_radius(i) > 0 ? m_cache.list_slack(i, m_p.x[i])
+                                                     : std::numeric_limits<Real>::infinity();
                 if (list_covers(i, radius)) continue;
-                m_cache.build_verlet_list(i, thread, m_p.x[i], radius + m_cache.skin(),
+                const Real reach = std::max(radius, m_force_reach);
+                const Real near = m_cache.near_path(m_p.x[i], reach + 3 * skin);
+                if (near > 2 * skin) {
+                    slack = std::numeric_limits<Real>::infinity();
+                    continue;
+                }
+                m_cache.build_verlet_list(i, thread, m_p.x[i], reach + skin + near,
                                           [](std::size_t, const Vec<D> &, Real) {});
+                slack = near;
                 ++built;
             }
         }
@@ -143,7 +161,9 @@ private:
 #pragma omp for schedule(dynamic, chunk)
         for (std::ptrdiff_t k = 0; k < count; ++k) {
             const std::size_t i = rest[std::size_t(k)];
-            m_cache.build_verlet_list(i, thread, m_p.x[i], first_gather_radius(i) + m_cache.skin(),
+            m_cache.build_verlet_list(i, thread, m_p.x[i],
+                                      std::max(first_gather_radius(i), m_force_reach) +
+                                          m_cache.skin(),
                                       [](std::size_t, const Vec<D> &, Real) {});
         }
     }
@@ -180,6 +200,7 @@ private:
                 if (h > gather_h) h = gather_h;
                 s.gather_radius = std::min(support * gather_h, support * m_search_h);
                 s.from_list = gather(i, thread, s.gather_radius, c);
+                if (!s.from_list) s.gather_radius = std::max(s.gather_radius, m_force_reach);
             }
             ++s.iterations;
             s.sums = kernel_sums(c, h);
@@ -214,6 +235,7 @@ private:
         s.h = m_p.h[i];
         s.gather_radius = K::support * std::min(gather_factor * s.h, m_search_h);
         s.from_list = gather(i, thread, s.gather_radius, c);
+        if (!s.from_list) s.gather_radius = std::max(s.gather_radius, m_force_reach);
         s.sums = kernel_sums(c, s.h);
         s.count = c.size();
         s.pairs = s.sums.inside;
@@ -224,9 +246,14 @@ private:
 
     /// Fills c with the particles within `radius` of particle i (index, x_i - x_j, r, 1/r, m_j,
     /// v_j - v_i): from its Verlet list where that covers the radius, building the list in a
-    /// rebuild step, else from the cell list.  Returns whether a Verlet list was used.
+    /// rebuild step, else from the cell list.  Returns whether a Verlet list was used.  With
+    /// individual steps a new list, or the cell-list query, reaches the force loop's radius
+    /// (K::support gather_factor times the median h) where that is larger, so that the force
+    /// loop of a particle with a small h (a compressed shell, which steps most often) needs no
+    /// query of its own; the particles beyond `radius` add exact zeros to the sums.
     bool gather(std::size_t i, std::size_t thread, Real radius, Candidates<D> &c) const {
         const Vec<D> xi = m_p.x[i], vi = m_p.v[i];
+        const Real reach = std::max(radius, m_force_reach);
         const Real r2_gather = radius * radius;
         c.clear();
         auto take = [&](std::size_t j, const Vec<D> &dx, Real r2) {
@@ -250,13 +277,13 @@ private:
                 for (int a = 0; a < D; ++a) c.dv[std::size_t(a)][k] = m_p.v[j][a] - vi[a];
             }
         } else if (m_plan.rebuild) {
-            m_cache.build_verlet_list(i, thread, xi, radius + m_cache.skin(),
+            m_cache.build_verlet_list(i, thread, xi, reach + m_cache.skin(),
                                       [&](std::size_t j, const Vec<D> &dx, Real r2) {
                                           if (r2 < r2_gather) take(j, dx, r2);
                                       });
         } else {
             from_list = false;
-            m_cache.grid.for_each_neighbour(xi, radius, take);
+            m_cache.grid.for_each_neighbour(xi, reach, take);
         }
         c.finish();
         return from_list;
@@ -321,7 +348,7 @@ private:
             m_p.rho[i] = s.sums.rho;
         const Real rho_s = m_p.rho[i];
         if (s.from_list)
-            m_cache.keep_verlet(i, list_drift(i));
+            m_cache.keep_verlet(i, list_slack(i));
         else
             m_cache.keep_candidates(i, thread, c, s.count, s.gather_radius);
         // Omega = 1 - (dh/drho) sum m_j dW/dh with dh/drho = -h/(D rho).
@@ -341,6 +368,7 @@ private:
     MinimumImage<D> m_image;
     VerletPlan m_plan;
     Real m_search_h = 0;
+    Real m_force_reach = 0; ///< the smallest reach of a new list or query (individual steps)
     DensityMode m_mode = DensityMode::adaptive;
 };
 

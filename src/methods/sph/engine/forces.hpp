@@ -50,9 +50,11 @@ public:
     /// Forces on the real particles of the density loop's walk (all, the active ones, or the
     /// computed ones of a distributed run) from every particle and mirror particle; h_median
     /// sizes the main grid's reach, h_max (0: the largest h here) the coarse grid.  Returns the
-    /// smallest time-step criterion of those.
-    Real run(Real h_median, StepStats &stats, Real h_max = 0) {
+    /// smallest time-step criterion of those.  keep_neighbours: each one's neighbours are kept
+    /// in the cache (NeighbourCache::force_neighbours).
+    Real run(Real h_median, StepStats &stats, Real h_max = 0, bool keep_neighbours = false) {
         fill_pair_data();
+        if (keep_neighbours) m_cache.begin_force_neighbours(m_n);
         m_p.a.resize(m_n);
         m_p.de.resize(m_n);
         m_p.vsig.resize(m_n);
@@ -74,11 +76,13 @@ public:
         const int chunk = NeighbourCache<D, S>::pair_chunk(count);
 #pragma omp parallel reduction(+ : pairs, queries) reduction(min : dt_min) num_threads(pair_loop_threads<D>(count))
         {
-            auto &c = m_cache.scratch(std::size_t(omp_get_thread_num()));
+            const auto thread = std::size_t(omp_get_thread_num());
+            auto &c = m_cache.scratch(thread);
 #pragma omp for schedule(dynamic, chunk)
             for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
                 const auto i = std::size_t(walk[ii]);
                 queries += gather(i, c) ? 1u : 0u;
+                if (keep_neighbours) m_cache.keep_force_neighbours(i, thread, c.j.data(), c.size());
                 pairs += c.size();
                 const PairData<D> &di = m_pair[i];
                 const PairTotals<D> t = sums(di, c);

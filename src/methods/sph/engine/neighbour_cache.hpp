@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -28,7 +29,7 @@ struct VerletPlan {
     Real max_disp = 0; ///< largest displacement since the lists were built
     /// A step of the active particles only (individual time steps) past the point of a
     /// rebuild: each active particle's list is rebuilt on its own when it no longer covers
-    /// its gather radius, the others kept (see drift_since_built).
+    /// its gather radius, the others kept (see list_slack).
     bool lazy = false;
 };
 
@@ -52,6 +53,9 @@ public:
     /// distributed run the others are halo copies of particles another process computes:
     /// neighbours, never walked.
     std::vector<unsigned char> computed;
+    /// Per real particle, in a lazy step: how far inside its radius its Verlet list is
+    /// complete (infinite: no list in use), set before the density loop.
+    std::vector<Real> lazy_slack;
 
     /// Sizes the per-thread and per-particle arrays of the density loop.
     void prepare(std::size_t n) {
@@ -61,55 +65,96 @@ public:
         m_begin.resize(n);
         m_count.resize(n);
         m_radius.resize(n);
+        lazy_slack.resize(n);
     }
     Candidates<D> &scratch(std::size_t thread) { return m_scratch[thread]; }
 
     /// Verlet lists: candidates within the gather radius plus a skin at the positions x_ref,
     /// valid while the particles have moved less than the skin allows.  They are rebuilt when
     /// half the skin is used up and after a reordering; not used with mirror particles (their
-    /// set changes every step).
+    /// set changes every step).  A step of the active particles only (partial) past that point
+    /// goes on with the old lists (lazy, until the next full rebuild), each one checked against
+    /// the paths of the particles near it (list_slack).
     VerletPlan plan_verlet(std::span<const Vec<D>> x, const Box<D> &box, bool usable,
                            Real skin_length, int threads, bool partial = false) {
         VerletPlan plan;
         const std::size_t n = x.size();
         if (usable && m_verlet_valid) {
-            Real max_disp = 0, last_disp = 0;
-            const bool has_last = m_x_last.size() == n;
+            Real max_disp = 0;
+            const bool has_last = m_x_last.size() == n && m_path.size() == n;
             const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) reduction(max : max_disp, last_disp) num_threads(threads)
+#pragma omp parallel for schedule(static) reduction(max : max_disp) num_threads(threads)
             for (std::ptrdiff_t i = 0; i < count; ++i) {
                 const auto k = std::size_t(i);
                 max_disp = std::max(max_disp, norm2(box.separation(x[k], m_x_ref[k])));
-                if (has_last)
-                    last_disp = std::max(last_disp, norm2(box.separation(x[k], m_x_last[k])));
+                if (has_last) m_path[k] += std::sqrt(norm2(box.separation(x[k], m_x_last[k])));
             }
             plan.max_disp = std::sqrt(max_disp);
-            m_drift += std::sqrt(last_disp);
         }
         if (usable) m_x_last.assign(x.begin(), x.end());
-        plan.rebuild = usable && (!m_verlet_valid || 4 * plan.max_disp > m_skin);
+        plan.rebuild = usable && (!m_verlet_valid || 4 * plan.max_disp > m_skin || m_lazy);
         // Lists rebuilt one by one leave the old ones in the storage: a full rebuild once it
         // holds three times what the last one built.
         if (plan.rebuild && partial && m_verlet_valid && stored() < 3 * m_built) {
             plan.rebuild = false;
             plan.lazy = true;
+            m_lazy = true;
+            cell_paths(n, box);
         }
         plan.reuse = usable && m_verlet_valid && !plan.rebuild;
         if (plan.rebuild) {
             plan.max_disp = 0;
             m_skin = skin_length;
+            m_lazy = false;
             m_vl.resize(std::max(m_vl.size(), m_kept.size()));
             m_vl_thread.resize(n);
             m_vl_begin.resize(n);
             m_vl_count.resize(n);
             m_vl_radius.assign(n, 0);
-            m_vl_drift.resize(n);
+            m_path.assign(n, 0);
+            m_vl_path.assign(n, 0);
         }
         return plan;
     }
-    /// A bound on how far any particle has moved since particle i's list was built: the sum
-    /// over the steps since of the largest displacement in each.
-    Real drift_since_built(std::size_t i) const { return m_drift - m_vl_drift[i]; }
+    /// A lazy step: a bound on how far particle i and any particle now near it have moved
+    /// since i's list was built (the path of i since then, and the longest path since the last
+    /// full rebuild of the particles in the cells within its list's radius), so that every
+    /// particle now within verlet_radius(i) - list_slack(i) of i is in its list.
+    Real list_slack(std::size_t i, const Vec<D> &xi) const {
+        return m_path[i] - m_vl_path[i] + near_path(xi, m_vl_radius[i]);
+    }
+    /// The longest path since the last full rebuild of the particles in the cells within
+    /// `radius` of x (after a lazy plan_verlet).
+    Real near_path(const Vec<D> &x, Real radius) const {
+        const std::size_t c = grid.cell_of(x);
+        const auto nc = grid.cells_per_axis();
+        std::array<std::ptrdiff_t, 3> at{0, 0, 0}, lo{0, 0, 0}, hi{0, 0, 0}, size{1, 1, 1};
+        std::size_t rest = c;
+        for (int a = 0; a < D; ++a) {
+            const auto ua = std::size_t(a);
+            size[ua] = std::ptrdiff_t(nc[ua]);
+            at[ua] = std::ptrdiff_t(rest % nc[ua]);
+            rest /= nc[ua];
+            const auto reach = std::ptrdiff_t(std::ceil(radius / grid.cell_side(a)));
+            lo[ua] = at[ua] - reach;
+            hi[ua] = at[ua] + reach;
+            if (m_periodic[ua] && 2 * reach + 1 >= size[ua]) lo[ua] = 0, hi[ua] = size[ua] - 1;
+            if (!m_periodic[ua])
+                lo[ua] = std::max<std::ptrdiff_t>(lo[ua], 0),
+                hi[ua] = std::min(hi[ua], size[ua] - 1);
+        }
+        auto wrap = [&](std::ptrdiff_t k, std::size_t ua) {
+            return k < 0 ? k + size[ua] : (k >= size[ua] ? k - size[ua] : k);
+        };
+        Real longest = 0;
+        for (std::ptrdiff_t z = lo[2]; z <= hi[2]; ++z)
+            for (std::ptrdiff_t y = lo[1]; y <= hi[1]; ++y) {
+                const std::ptrdiff_t row = (wrap(z, 2) * size[1] + wrap(y, 1)) * size[0];
+                for (std::ptrdiff_t xx = lo[0]; xx <= hi[0]; ++xx)
+                    longest = std::max(longest, m_cell_path[std::size_t(row + wrap(xx, 0))]);
+            }
+        return longest;
+    }
     Real skin() const { return m_skin; }
     /// After a density loop that rebuilt the lists: their reference positions.
     void lists_built(std::span<const Vec<D>> x) {
@@ -136,12 +181,14 @@ public:
                 flat.insert(flat.end(), list.begin(), list.end());
             }
         w.array("sph.verlet_lists", flat);
-        // Individual time steps rebuild lists one by one: the drift bound of each, and the
-        // storage's size, which decides the next full rebuild (old lists included).
-        w.array("sph.verlet_drift", m_vl_drift);
+        // Individual time steps rebuild lists one by one: the paths of the particles and where
+        // each list was built, and the storage's size, which decides the next full rebuild (old
+        // lists included).
+        w.array("sph.verlet_path", m_path);
+        w.array("sph.verlet_path_built", m_vl_path);
         w.array("sph.verlet_x_last", m_x_last);
         w.value("sph.verlet_storage", std::array<std::size_t, 2>{stored(), m_built});
-        w.value("sph.verlet_drift_sum", m_drift);
+        w.value("sph.verlet_lazy", m_lazy);
     }
     /// Restores what save_lists wrote, all lists in the first thread's storage.
     void load_lists(io::StateReader &r) {
@@ -162,14 +209,15 @@ public:
         }
         if (m_verlet_valid && (begin != m_vl[0].size() || m_x_ref.size() != n))
             throw InputError("sph: the checkpoint's Verlet lists do not match their counts");
-        r.array_into("sph.verlet_drift", m_vl_drift);
+        r.array_into("sph.verlet_path", m_path);
+        r.array_into("sph.verlet_path_built", m_vl_path);
         r.array_into("sph.verlet_x_last", m_x_last);
         const auto storage = r.value<std::array<std::size_t, 2>>("sph.verlet_storage");
         if (storage[0] < m_vl[0].size())
             throw InputError("sph: the checkpoint's Verlet storage is smaller than its lists");
         m_vl[0].resize(storage[0], 0); // the old lists' place, as the saved run held it
         m_built = storage[1];
-        m_drift = r.value<Real>("sph.verlet_drift_sum");
+        m_lazy = r.value<bool>("sph.verlet_lazy");
     }
 
     /// At the start of a thread's share of the density loop.
@@ -192,7 +240,7 @@ public:
         m_vl_thread[i] = std::uint32_t(thread);
         m_vl_begin[i] = vl.size();
         m_vl_radius[i] = radius;
-        m_vl_drift[i] = m_drift;
+        m_vl_path[i] = m_path[i];
         grid.for_each_neighbour(xi, radius, [&](std::size_t j, const Vec<D> &dx, Real r2) {
             vl.push_back(std::uint32_t(j));
             take(j, dx, r2);
@@ -201,13 +249,14 @@ public:
     }
 
     /// The force loop's candidates of particle i are its Verlet list: every particle now within
-    /// its radius less twice the largest displacement is in it.  (Walking the list itself
-    /// rather than a copy of the candidates saves a copy of every list each step.)
-    void keep_verlet(std::size_t i, Real max_disp) {
+    /// its radius less the slack (twice the largest displacement, or list_slack) is in it.
+    /// (Walking the list itself rather than a copy of the candidates saves a copy of every
+    /// list each step.)
+    void keep_verlet(std::size_t i, Real slack) {
         m_owner[i] = from_verlet + m_vl_thread[i];
         m_begin[i] = m_vl_begin[i];
         m_count[i] = m_vl_count[i];
-        m_radius[i] = (m_vl_radius[i] - 2 * max_disp) * (1 - Real(1e-12));
+        m_radius[i] = (m_vl_radius[i] - slack) * (1 - Real(1e-12));
     }
     /// The force loop's candidates of particle i are a copy of the first `count` of c, complete
     /// within `radius`.
@@ -220,6 +269,64 @@ public:
         m_radius[i] = radius;
         kept.insert(kept.end(), c.j.begin(), c.j.begin() + std::ptrdiff_t(count));
     }
+    /// Individual steps: the force loop's neighbours of the particles it computes, for the
+    /// time-step limiter.  begin_force_neighbours(n) before the loop; a particle's list is
+    /// valid until the next force loop that does not compute it.
+    void begin_force_neighbours(std::size_t n) {
+        m_fn.resize(std::max(m_fn.size(), m_kept.size()));
+        for (auto &list : m_fn) list.clear();
+        m_fn_thread.resize(n);
+        m_fn_begin.resize(n);
+        m_fn_count.resize(n);
+    }
+    void keep_force_neighbours(std::size_t i, std::size_t thread, const std::uint32_t *j,
+                               std::size_t count) {
+        auto &list = m_fn[thread];
+        m_fn_thread[i] = std::uint32_t(thread);
+        m_fn_begin[i] = list.size();
+        m_fn_count[i] = std::uint32_t(count);
+        list.insert(list.end(), j, j + count);
+    }
+    std::span<const std::uint32_t> force_neighbours(std::size_t i) const {
+        return {m_fn[m_fn_thread[i]].data() + m_fn_begin[i], m_fn_count[i]};
+    }
+    /// Checkpoints: the force neighbours of the particles of the last walk (a new block's
+    /// limiter reads them before any loop).
+    void save_force_neighbours(io::StateWriter &w) const {
+        std::vector<std::uint32_t> count, flat;
+        if (!m_fn.empty())
+            for (const std::uint32_t i : m_walk) {
+                const auto list = force_neighbours(i);
+                count.push_back(std::uint32_t(list.size()));
+                flat.insert(flat.end(), list.begin(), list.end());
+            }
+        else
+            count.assign(m_walk.size(), 0);
+        w.array("sph.walk", m_walk);
+        w.array("sph.force_neighbour_count", count);
+        w.array("sph.force_neighbours", flat);
+    }
+    void load_force_neighbours(io::StateReader &r, std::size_t n) {
+        std::vector<std::uint32_t> count;
+        r.array_into("sph.walk", m_walk);
+        r.array_into("sph.force_neighbour_count", count, m_walk.size());
+        m_fn.assign(std::size_t(std::max(1, omp_get_max_threads())), IndexList{});
+        r.array_into("sph.force_neighbours", static_cast<std::vector<std::uint32_t> &>(m_fn[0]));
+        m_fn_thread.assign(n, 0);
+        m_fn_begin.assign(n, 0);
+        m_fn_count.assign(n, 0);
+        std::size_t begin = 0;
+        for (std::size_t k = 0; k < m_walk.size(); ++k) {
+            const std::uint32_t i = m_walk[k];
+            if (i >= n) throw InputError("sph: the checkpoint's walk names a particle beyond n");
+            m_fn_begin[i] = begin;
+            m_fn_count[i] = count[k];
+            begin += count[k];
+        }
+        if (begin != m_fn[0].size())
+            throw InputError("sph: the checkpoint's force neighbours do not match their counts");
+    }
+
     /// Radius within which particle i's kept candidates are complete.
     Real kept_radius(std::size_t i) const { return m_radius[i]; }
     /// Particle i's kept candidates (its Verlet list or the copy).
@@ -289,6 +396,14 @@ public:
     }
 
 private:
+    /// The longest path of the particles in each cell of the grid.
+    void cell_paths(std::size_t n, const Box<D> &box) {
+        for (int a = 0; a < D; ++a) m_periodic[std::size_t(a)] = box.periodic[std::size_t(a)];
+        m_cell_path.assign(grid.cell_count(), 0);
+        for (std::size_t c = 0; c < m_cell_path.size(); ++c)
+            for (std::size_t j : grid.cell_particles(c))
+                if (j < n) m_cell_path[c] = std::max(m_cell_path[c], m_path[j]);
+    }
     /// Entries in the Verlet lists' storage.
     std::size_t stored() const {
         std::size_t total = 0;
@@ -304,18 +419,25 @@ private:
     std::vector<std::uint32_t> m_owner, m_count;
     std::vector<std::size_t> m_begin;
     std::vector<Real> m_radius;
+    // Force neighbours (individual steps).
+    std::vector<IndexList> m_fn;
+    std::vector<std::uint32_t> m_fn_thread, m_fn_count;
+    std::vector<std::size_t> m_fn_begin;
     // Verlet lists over several steps.
     std::vector<IndexList> m_vl;
     std::vector<std::uint32_t> m_vl_thread, m_vl_count;
     std::vector<std::size_t> m_vl_begin;
     std::vector<Real> m_vl_radius;
-    std::vector<Real> m_vl_drift; ///< m_drift when each list was built
+    std::vector<Real> m_path;      ///< each particle's path since the last full rebuild
+    std::vector<Real> m_vl_path;   ///< m_path of each particle when its list was built
+    std::vector<Real> m_cell_path; ///< the longest m_path in each cell of the grid
+    std::array<bool, 3> m_periodic{false, false, false};
     std::vector<Vec<D>> m_x_ref;
     std::vector<Vec<D>> m_x_last; ///< positions at the last plan_verlet
-    Real m_drift = 0;             ///< sum of the largest displacement of each step
     std::size_t m_built = 0;      ///< storage after the last full rebuild
     Real m_skin = 0;
     bool m_verlet_valid = false;
+    bool m_lazy = false; ///< lists rebuilt one by one since the last full rebuild
 };
 
 } // namespace particula::sph::engine

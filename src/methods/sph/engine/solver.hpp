@@ -98,9 +98,10 @@ private:
     /// Individual steps: one step of the active particles, from one tick of the block to the
     /// next at which a step ends.
     void sub_step();
-    /// Calls f(j) for every real particle j among the last density loop's candidates of i.
+    /// Calls f(j) for the real particle behind every neighbour j of i in the last force loop
+    /// that computed i (individual steps).
     template <class F>
-    void for_each_candidate(std::size_t i, F &&f) const;
+    void for_each_neighbour(std::size_t i, F &&f) const;
     void check_initial() const;
     /// Densities, forces and time-step criteria of every particle, or (all_active false) of
     /// those marked active.
@@ -136,6 +137,8 @@ private:
     StepStats m_stats;
     engine::TimeBins<D> m_bins;
     std::size_t m_updates = 0, m_lists_refreshed = 0;
+    std::size_t m_sorted_at = 0; ///< m_updates at the last reordering
+    std::size_t m_sorts = 0;     ///< reorderings since the start
 };
 
 template <int D, class K, class S>
@@ -229,7 +232,7 @@ Real Solver<D, K, S>::step(Real t_stop) {
     if (m_set.time_steps == TimeSteps::global || m_rho_evolved) return global_step(t_stop);
     if (!m_bins.open())
         m_bins.start(m_p, m_n, m_t, t_stop, m_eos.evolves_energy(),
-                     [this](std::size_t i, auto &&f) { for_each_candidate(i, f); });
+                     [this](std::size_t i, auto &&f) { for_each_neighbour(i, f); });
     else if (t_stop < m_bins.end())
         throw RunError(fmt::format("sph: with individual time steps a step cannot stop at t = "
                                    "{} inside the block that ends at t = {}; step on to it",
@@ -245,28 +248,27 @@ void Solver<D, K, S>::sub_step() {
     m_bins.drift(m_p, m_n, m_bins.advance(m_p, m_n), evolve_e, m_boundaries);
     m_t = m_bins.time();
     ++m_step;
-    if (m_set.sort_every > 0 && m_step % m_set.sort_every == 0) m_sort_pending = true;
+    // Reordered after as many particle updates as sort_every global steps make.
+    if (m_set.sort_every > 0 && m_updates - m_sorted_at >= std::size_t(m_set.sort_every) * m_n)
+        m_sort_pending = true;
     const std::size_t active = m_bins.mark_active(m_p, m_n);
+    const std::size_t sorts = m_sorts;
     compute_forces(active == m_n);
-    m_bins.finish_steps(m_p, m_n, evolve_e);
+    if (m_sorts != sorts) m_bins.relist(m_p, m_n);
+    m_bins.finish_steps(m_p, evolve_e);
     engine::update_switches<D, K>(m_set, m_p, m_n, [this](std::size_t i) {
         return m_p.active[i] ? m_bins.step_of(m_p, i) : Real(0);
     });
     if (m_bins.open())
         m_bins.restart_active(m_p, m_n, evolve_e, m_boundaries,
-                              [this](std::size_t i, auto &&f) { for_each_candidate(i, f); });
+                              [this](std::size_t i, auto &&f) { for_each_neighbour(i, f); });
     check_finite();
 }
 
 template <int D, class K, class S>
 template <class F>
-void Solver<D, K, S>::for_each_candidate(std::size_t i, F &&f) const {
-    const std::uint32_t *list = m_cache.kept_list(i);
-    const std::size_t count = m_cache.kept_count(i);
-    for (std::size_t k = 0; k < count; ++k) {
-        const std::size_t j = list[k];
-        f(j < m_n ? j : m_source[j]);
-    }
+void Solver<D, K, S>::for_each_neighbour(std::size_t i, F &&f) const {
+    for (const std::size_t j : m_cache.force_neighbours(i)) f(j < m_n ? j : m_source[j]);
 }
 
 template <int D, class K, class S>
@@ -299,7 +301,8 @@ void Solver<D, K, S>::compute_forces(bool all_active) {
     thermodynamics();
     engine::copy_to_ghosts<engine::ghost_after_density>(m_p, m_n, m_source);
     engine::ForceLoop<D, K, S> forces(m_set, m_box, m_p, m_cache, m_pair, m_n);
-    m_dt_next = forces.run(engine::median_h(m_p, m_n), m_stats);
+    m_dt_next = forces.run(engine::median_h(m_p, m_n), m_stats, 0,
+                           m_set.time_steps == TimeSteps::individual);
     m_stats.active = m_cache.walk_size();
     m_updates += m_stats.active;
     m_lists_refreshed += m_stats.lists_refreshed;
@@ -394,6 +397,8 @@ void Solver<D, K, S>::sort_by_cell() {
     if (perm.size() != m_n) return;
     m_cache.invalidate();
     engine::reorder(m_p, perm, engine::light_loop_threads(m_n));
+    m_sorted_at = m_updates;
+    ++m_sorts;
 }
 
 template <int D, class K, class S>

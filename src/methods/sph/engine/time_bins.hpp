@@ -18,6 +18,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <numeric>
+#include <span>
 #include <vector>
 
 #include "engine/boundaries.hpp"
@@ -93,11 +95,13 @@ public:
         p.tick_begin.assign(n, 0);
         p.tick_length.resize(n);
         p.active.assign(n, 1);
+        m_active.resize(n);
+        std::iota(m_active.begin(), m_active.end(), std::uint32_t(0));
         p.v_half.resize(n);
         p.e_half.resize(n);
         m_want.resize(n);
         for (std::size_t i = 0; i < n; ++i) m_want[i] = bin_of(criterion(p, i));
-        settle(p, n, neighbours);
+        settle(p, neighbours);
         for (std::size_t i = 0; i < n; ++i) begin_step(p, i, m_want[i], evolve_e);
     }
 
@@ -111,15 +115,24 @@ public:
         return dt;
     }
 
-    /// Marks the particles whose step ends now; returns how many.
-    std::size_t mark_active(Particles<D> &p, std::size_t n) const {
-        std::size_t count = 0;
+    /// Marks the particles whose step ends now (the column `active` and the list active());
+    /// returns how many.
+    std::size_t mark_active(Particles<D> &p, std::size_t n) {
+        m_active.clear();
         for (std::size_t i = 0; i < n; ++i) {
             p.active[i] = p.tick_begin[i] + p.tick_length[i] == m_now ? 1 : 0;
-            count += p.active[i];
+            if (p.active[i] != 0) m_active.push_back(std::uint32_t(i));
         }
-        return count;
+        return m_active.size();
     }
+    /// The list of active particles again from the column (after the particles were reordered).
+    void relist(const Particles<D> &p, std::size_t n) {
+        m_active.clear();
+        for (std::size_t i = 0; i < n; ++i)
+            if (p.active[i] != 0) m_active.push_back(std::uint32_t(i));
+    }
+    /// The particles marked by the last mark_active (or start), in index order.
+    std::span<const std::uint32_t> active() const { return m_active; }
 
     /// Drifts every particle by dt to now: x with the half-step velocity, the predicted v and
     /// e of its own step, h and rho with div v.
@@ -141,9 +154,8 @@ public:
     }
 
     /// The closing half kick of the active particles with their new forces.
-    void finish_steps(Particles<D> &p, std::size_t n, bool evolve_e) const {
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!p.active[i]) continue;
+    void finish_steps(Particles<D> &p, bool evolve_e) const {
+        for (const std::size_t i : m_active) {
             const Real half = Real(0.5) * step_of(p, i);
             p.v[i] = p.v_half[i] + half * p.a[i];
             if (evolve_e) p.e[i] = p.e_half[i] + half * p.de[i];
@@ -159,11 +171,9 @@ public:
         // A step starting now must divide now: bins below `aligned` would cross their tick.
         const int aligned = m_top - std::countr_zero(std::uint64_t(m_now));
         m_want.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-            m_want[i] = p.active[i] ? std::max(bin_of(criterion(p, i)), aligned) : p.bin[i];
-        settle(p, n, neighbours);
-        for (std::size_t i = 0; i < n; ++i)
-            if (p.active[i]) begin_step(p, i, m_want[i], evolve_e);
+        for (const std::size_t i : m_active) m_want[i] = std::max(bin_of(criterion(p, i)), aligned);
+        settle(p, neighbours);
+        for (const std::size_t i : m_active) begin_step(p, i, m_want[i], evolve_e);
         return wake(p, n, evolve_e, boundaries, neighbours);
     }
 
@@ -210,11 +220,10 @@ private:
     /// pass spreads a short step one neighbour further; the bins of the active particles are
     /// then the wanted ones.
     template <class Neighbours>
-    void settle(Particles<D> &p, std::size_t n, Neighbours &&neighbours) {
+    void settle(Particles<D> &p, Neighbours &&neighbours) {
         for (int pass = 0; pass <= m_top + 1; ++pass) {
-            for (std::size_t i = 0; i < n; ++i)
-                if (p.active[i]) p.bin[i] = m_want[i];
-            if (!limit(p, n, neighbours)) break;
+            for (const std::size_t i : m_active) p.bin[i] = m_want[i];
+            if (!limit(p, neighbours)) break;
         }
     }
 
@@ -222,11 +231,10 @@ private:
     /// (in p.bin, so that the order of the particles does not matter) less the spread.
     /// Returns whether a bin was raised.
     template <class Neighbours>
-    bool limit(const Particles<D> &p, std::size_t n, Neighbours &&neighbours) {
+    bool limit(const Particles<D> &p, Neighbours &&neighbours) {
         if (m_spread < 0) return false;
         bool raised = false;
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!p.active[i]) continue;
+        for (const std::size_t i : m_active) {
             int b = m_want[i];
             neighbours(i, [&](std::size_t j) { b = std::max(b, p.bin[j] - m_spread); });
             raised = raised || b > m_want[i];
@@ -241,17 +249,22 @@ private:
     std::size_t wake(Particles<D> &p, std::size_t n, bool evolve_e, const Boundaries<D> &boundaries,
                      Neighbours &&neighbours) {
         if (m_spread < 0) return 0;
-        m_raise.assign(n, -1);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!p.active[i]) continue;
+        // m_raise is -1 except at the particles in m_raised, which are reset after use.
+        m_raise.resize(n, -1);
+        m_raised.clear();
+        for (const std::size_t i : m_active) {
             const int b = p.bin[i] - m_spread;
             neighbours(i, [&](std::size_t j) {
-                if (!p.active[j] && p.bin[j] < b) m_raise[j] = std::max(m_raise[j], b);
+                if (p.active[j] || p.bin[j] >= b) return;
+                if (m_raise[j] < 0) m_raised.push_back(std::uint32_t(j));
+                m_raise[j] = std::max(m_raise[j], b);
             });
         }
         std::size_t woken = 0;
-        for (std::size_t j = 0; j < n; ++j)
-            if (m_raise[j] >= 0) woken += shorten(p, j, m_raise[j], evolve_e, boundaries);
+        for (const std::size_t j : m_raised) {
+            woken += shorten(p, j, m_raise[j], evolve_e, boundaries);
+            m_raise[j] = -1;
+        }
         return woken;
     }
 
@@ -283,6 +296,7 @@ private:
     Real m_t0 = 0, m_t_stop = 0, m_length = 0, m_tick = 0;
     std::int64_t m_now = std::int64_t(1) << m_top; ///< the tick reached; no block yet
     std::vector<int> m_want, m_raise;
+    std::vector<std::uint32_t> m_active, m_raised;
 };
 
 } // namespace particula::sph::engine
