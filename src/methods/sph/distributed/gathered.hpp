@@ -86,7 +86,10 @@ void Gathered<D, K>::gather() const {
     const std::size_t n = m_solver.local_size();
     std::vector<Real> mine;
     mine.reserve(n * per_particle);
-    for (std::size_t i = 0; i < n; ++i) {
+    std::vector<ParticleId> my_ids(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = m_solver.own_slot(k);
+        my_ids[k] = p.id[i];
         for (int a = 0; a < D; ++a) mine.push_back(p.x[i][a]);
         for (int a = 0; a < D; ++a) mine.push_back(p.v[i][a]);
         for (Real f : {p.m[i], p.rho[i], p.e[i], p.p[i], p.h[i], p.alpha[i], p.alpha_u[i]})
@@ -100,7 +103,7 @@ void Gathered<D, K>::gather() const {
     for (std::size_t r = 1; r < counts.size(); ++r) displs[r] = displs[r - 1] + counts[r - 1];
     const std::size_t total = root ? std::size_t(displs.back() + counts.back()) : 0;
     std::vector<ParticleId> ids(total);
-    MPI_Gatherv(p.id.data(), count, MPI_UINT64_T, ids.data(), counts.data(), displs.data(),
+    MPI_Gatherv(my_ids.data(), count, MPI_UINT64_T, ids.data(), counts.data(), displs.data(),
                 MPI_UINT64_T, 0, MPI_COMM_WORLD);
     for (std::size_t r = 0; r < counts.size(); ++r) {
         counts[r] *= int(per_particle);

@@ -11,7 +11,17 @@
 // sums run over the same neighbours in the same order as on one rank.  Every quantity that
 // sizes the searches (largest and median h) and the time step are global (exact reductions),
 // and totals are summed in identifier order (gather.hpp).
+//
+// Between rebuilds the particles and the halo stay in one array, in the order of the last
+// rebuild, with the engine's Verlet lists over it: only the halo's values travel (positions
+// and velocities before the density loop, what the force loop reads after it).  A rebuild
+// (migration, a new halo chosen with the reach widened by the Verlet skin, the order by key
+// again, new lists) comes when the largest displacement since the last one uses up a quarter
+// of the skin or an h has grown by a tenth; both are decided over all ranks, from the
+// particles alone, so a run rebuilds at the same steps on any number of ranks.  With walls
+// (mirror particles) there are no Verlet lists and every step is a rebuild.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -64,7 +74,10 @@ public:
     long steps() const { return m_step; }
     const Box<D> &box() const { return m_box; }
     const Settings &settings() const { return m_set; }
+    /// This rank's particles are entries own_slot(0), ..., own_slot(local_size() - 1); the
+    /// others are the halo.
     const engine::Particles<D> &particles() const { return m_p; }
+    std::size_t own_slot(std::size_t k) const { return own(k); }
     Real next_dt() const { return m_dt_next; }
     const engine::StepStats &stats() const { return m_stats; }
     const CommStats &comm() const { return m_comm; }
@@ -78,20 +91,24 @@ private:
     void check_initial(const InitialData<D> &init) const;
     void compute_forces();
     engine::DensityMode density_mode() const;
-    void solve_density(engine::DensityMode mode);
+    void solve_density(engine::DensityMode mode, Real h_cell);
     void set_h();
     void thermodynamics();
     void check_finite();
-    /// Sends the particles that left this rank's range to their ranks; rebalances first when
-    /// the measured work is uneven.
+    /// Whether this step rebuilds (collective): no halo yet, walls, or the displacement or
+    /// the growth of h since the last rebuild passed its bound.
+    bool needs_rebuild();
+    /// Sends the particles that left this rank's range to their ranks.
     void migrate();
-    void rebalance_if_uneven();
-    /// Receives the halo for a density loop with h up to search_h; `widen` scales the reaches.
-    void receive_halo(Real search_h, Real widen);
+    /// The largest work of a rank over the mean; new cuts where it passes the threshold.
+    void measure_balance(bool may_rebalance);
+    /// Receives the halo for a density loop with h up to search_h and merges it with this
+    /// rank's particles in the order of the keys; `widen` scales the reaches.
+    void receive_halo(Real search_h, Real widen, Real h_cell);
     /// Whether the last density loop found every neighbour within the halo received.
-    bool halo_covered(Real widen) const;
-    /// After the density loop: what the force loop reads of the halo particles.
-    void refresh_halo();
+    bool halo_covered() const;
+    /// The halo's columns of the mask, from their ranks, into their places.
+    void refresh_halo(ColumnMask mask);
     /// Back to this rank's particles only, in their order.
     void drop_halo();
     Real global_median_h() const;
@@ -117,9 +134,13 @@ private:
     // where its particles and the received ones went in the merged order, the reaches.
     std::vector<std::vector<std::size_t>> m_sent;
     std::vector<std::size_t> m_own_slot, m_halo_slot;
-    std::vector<Real> m_h_sent; ///< h of this rank's particles when the halo was chosen
-    Real m_reach = 0;           ///< this rank's density reach
-    bool m_merged = false;      ///< the halo is in the arrays
+    std::vector<Real> m_h_sent;  ///< h of this rank's particles when the halo was chosen
+    std::vector<Vec<D>> m_x_ref; ///< their positions then
+    Real m_reach = 0;            ///< this rank's density reach (with the skin)
+    Real m_margin = 1;           ///< growth of h the halo allows for
+    Real m_skin = 0;             ///< the Verlet skin of the last rebuild (0: no lists)
+    Real m_disp = 0;             ///< largest displacement since, over all ranks
+    bool m_merged = false;       ///< the halo is in the arrays
     Real m_t = 0;
     Real m_dt_next = 0;
     long m_step = 0;
@@ -132,9 +153,9 @@ private:
 template <int D, class K>
 Solver<D, K>::Solver(InitialData<D> init, const Settings &settings)
     : m_set(settings), m_box(init.box), m_boundaries(init.box, init.boundary), m_eos(settings) {
-    // Verlet lists keep an order of their own from step to step: here every list is a fresh
-    // query of the cell list, in the order of the keys.
-    m_set.verlet_skin = 0;
+    // Mirror particles change every step: with walls no Verlet lists, every step a rebuild.
+    if (m_boundaries.has_walls()) m_set.verlet_skin = 0;
+    m_cache.max_over_processes = &max_all;
     check_initial(init);
     m_total = init.x.size();
     // Every rank read the whole initial data; each starts with an even share of it, then the
@@ -165,12 +186,12 @@ Solver<D, K>::Solver(InitialData<D> init, const Settings &settings)
     m_h_fixed = m_set.h_fixed;
     // (The fixed h of an adaptive solve, as on one process.)
     if (m_set.smoothing == SmoothingLength::fixed && !(m_h_fixed > 0)) {
-        solve_density(engine::DensityMode::adaptive);
+        solve_density(engine::DensityMode::adaptive, global_median_h());
         drop_halo();
         m_h_fixed = global_median_h();
     }
     compute_forces();
-    m_rho_evolved = engine::start_rates(m_set, m_p, m_own);
+    m_rho_evolved = engine::start_rates(m_set, m_p, m_n);
     check_finite();
 }
 
@@ -198,17 +219,19 @@ Real Solver<D, K>::step(Real t_stop) {
     if (!(t_stop > m_t)) return 0;
     const Real dt = engine::step_length(m_t, t_stop, m_dt_next, m_set.dt_max);
     const bool evolve_e = m_eos.evolves_energy();
-    engine::kick_drift(m_p, m_own, dt, evolve_e, m_boundaries);
-    if (m_rho_evolved) engine::predict_density(m_p, m_own, dt);
+    // Over the halo too (the arrays stay merged): its values are overwritten from their ranks
+    // before they are read.
+    engine::kick_drift(m_p, m_n, dt, evolve_e, m_boundaries);
+    if (m_rho_evolved) engine::predict_density(m_p, m_n, dt);
     m_t = (m_t + dt >= t_stop) ? t_stop : m_t + dt;
     ++m_step;
     compute_forces();
-    engine::kick(m_p, m_own, dt, evolve_e);
+    engine::kick(m_p, m_n, dt, evolve_e);
     if (m_rho_evolved) {
-        engine::kick_density(m_p, m_own, dt);
+        engine::kick_density(m_p, m_n, dt);
         set_h();
     }
-    engine::update_switches<D, K>(m_set, m_p, m_own, [dt](std::size_t) { return dt; });
+    engine::update_switches<D, K>(m_set, m_p, m_n, [dt](std::size_t) { return dt; });
     check_finite();
     return dt;
 }
@@ -218,11 +241,20 @@ void Solver<D, K>::compute_forces() {
     m_stats.ghost_passes = 0;
     m_stats.search_seconds = m_stats.density_seconds = m_stats.force_seconds = 0;
     m_comm = CommStats{};
-    rebalance_if_uneven();
-    migrate();
-    solve_density(density_mode());
+    const engine::DensityMode mode = density_mode();
+    if (mode != engine::DensityMode::adaptive) set_h();
+    const bool rebuild = needs_rebuild();
+    measure_balance(rebuild);
+    if (rebuild) {
+        drop_halo();
+        migrate();
+    } else {
+        refresh_halo(column_bit(m_p, m_p.x) | column_bit(m_p, m_p.v));
+    }
+    solve_density(mode, global_median_h());
     thermodynamics();
-    refresh_halo();
+    refresh_halo(columns_with(m_p, engine::ghost_after_density));
+    m_comm.halo = m_n - m_own;
     engine::copy_to_ghosts<engine::ghost_after_density>(m_p, m_n, m_source);
     const Real h_median = global_median_h(), h_max = global_max_h();
     engine::ForceLoop<D, K, Grid> forces(m_set, m_box, m_p, m_cache, m_pair, m_n);
@@ -231,7 +263,6 @@ void Solver<D, K>::compute_forces() {
     // The work of each particle for the next balance: its neighbour candidates.
     m_work.resize(m_own);
     for (std::size_t k = 0; k < m_own; ++k) m_work[k] = 1 + m_cache.kept_count(m_own_slot[k]);
-    drop_halo();
 }
 
 template <int D, class K>
@@ -244,23 +275,24 @@ engine::DensityMode Solver<D, K>::density_mode() const {
 template <int D, class K>
 void Solver<D, K>::set_h() {
     const bool fixed = m_set.smoothing == SmoothingLength::fixed;
-    for (std::size_t i = 0; i < m_own; ++i)
+    for (std::size_t k = 0; k < m_own; ++k) {
+        const std::size_t i = own(k);
         m_p.h[i] =
             fixed ? m_h_fixed : m_set.eta * std::pow(m_p.m[i] / m_p.rho[i], Real(1) / Real(D));
+    }
 }
 
 template <int D, class K>
-void Solver<D, K>::solve_density(engine::DensityMode mode) {
+void Solver<D, K>::solve_density(engine::DensityMode mode, Real h_cell) {
     const Real support = K::support;
-    if (mode != engine::DensityMode::adaptive) set_h();
     Real hmax = global_max_h();
-    const Real h_cell = global_median_h();
     Real growth = Real(1.5);
+    std::vector<Real> h_start(m_own);
     for (int pass = 0;; ++pass) {
         const Real search_h = growth * hmax;
-        const std::vector<Real> h_start(m_p.h.begin(), m_p.h.begin() + std::ptrdiff_t(m_own));
+        for (std::size_t k = 0; k < m_own; ++k) h_start[k] = m_p.h[own(k)];
         for (Real widen = 1;; widen *= 2) {
-            receive_halo(search_h, widen);
+            if (!m_merged) receive_halo(search_h, widen, h_cell);
             if (m_boundaries.has_walls())
                 m_boundaries.make_ghosts(m_p, m_n, support * search_h, m_source);
             else
@@ -275,11 +307,10 @@ void Solver<D, K>::solve_density(engine::DensityMode mode) {
                     .run(mode, search_h, h_cell, m_stats, m_step, m_t);
             });
             m_stats.density_seconds += omp_get_wtime() - t_density;
-            if (!any_all(!halo_covered(widen))) break;
+            if (!any_all(!halo_covered())) break;
             // A reach was too short: the same loop again, from the same h, with a wider halo.
-            engine::drop_ghosts(m_p, m_n);
+            for (std::size_t k = 0; k < m_own; ++k) m_p.h[own(k)] = h_start[k];
             drop_halo();
-            std::copy(h_start.begin(), h_start.end(), m_p.h.begin());
         }
         ++m_stats.ghost_passes;
         const Real new_max = global_max_h();
@@ -288,7 +319,6 @@ void Solver<D, K>::solve_density(engine::DensityMode mode) {
         hmax = new_max;
         growth *= 2;
         engine::drop_ghosts(m_p, m_n);
-        drop_halo();
     }
 }
 
@@ -324,12 +354,12 @@ void Solver<D, K>::check_finite() {
         return nullptr;
     };
     std::uint64_t first = ~std::uint64_t(0);
-    for (std::size_t i = 0; i < m_own; ++i)
-        if (bad_field(i) != nullptr) first = std::min<std::uint64_t>(first, m_p.id[i]);
+    for (std::size_t k = 0; k < m_own; ++k)
+        if (bad_field(own(k)) != nullptr) first = std::min<std::uint64_t>(first, m_p.id[own(k)]);
     MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_UINT64_T, MPI_MIN, MPI_COMM_WORLD);
     collectively([&] {
-        for (std::size_t i = 0; i < m_own; ++i)
-            if (m_p.id[i] == first)
+        for (std::size_t k = 0; k < m_own; ++k)
+            if (const std::size_t i = own(k); m_p.id[i] == first)
                 throw RunError(fmt::format("sph: non-finite {} of particle {} at step {}, t = {}",
                                            bad_field(i), first, m_step, m_t));
     });

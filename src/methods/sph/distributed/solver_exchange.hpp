@@ -45,15 +45,31 @@ inline std::size_t total_bytes(const std::vector<std::vector<char>> &send) {
 } // namespace detail
 
 template <int D, class K>
-void Solver<D, K>::rebalance_if_uneven() {
+bool Solver<D, K>::needs_rebuild() {
+    if (!m_merged || !(m_skin > 0)) return true;
+    // The bounds of the Verlet lists (the engine rebuilds them past a quarter of the skin,
+    // from the same displacements) and of the halo's margin for the growth of h.
+    std::array<Real, 2> most{0, 0};
+    for (std::size_t k = 0; k < m_own; ++k) {
+        const std::size_t i = m_own_slot[k];
+        most[0] = std::max(most[0], norm2(m_box.separation(m_p.x[i], m_x_ref[k])));
+        most[1] = std::max(most[1], m_p.h[i] / m_h_sent[k]);
+    }
+    MPI_Allreduce(MPI_IN_PLACE, most.data(), 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    m_disp = std::sqrt(most[0]);
+    return 4 * m_disp > m_skin || most[1] > Real(1.1);
+}
+
+template <int D, class K>
+void Solver<D, K>::measure_balance(bool may_rebalance) {
     std::uint64_t mine = 0;
     for (std::size_t k = 0; k < m_own; ++k) mine += m_work[k];
     const std::uint64_t total = sum_all(mine), most = max_all_u(mine);
     const int ranks = world_size();
     m_imbalance = total > 0 ? Real(most) * Real(ranks) / Real(total) : 1;
-    if (ranks == 1 || !(m_imbalance > m_set.rebalance_imbalance)) return;
+    if (!may_rebalance || ranks == 1 || !(m_imbalance > m_set.rebalance_imbalance)) return;
     std::vector<std::uint64_t> keys(m_own);
-    for (std::size_t i = 0; i < m_own; ++i) keys[i] = morton_key<D>(m_p.x[i], m_box);
+    for (std::size_t k = 0; k < m_own; ++k) keys[k] = morton_key<D>(m_p.x[own(k)], m_box);
     m_dec.template rebalance<D>(keys, m_work);
 }
 
@@ -86,16 +102,22 @@ void Solver<D, K>::migrate() {
 }
 
 template <int D, class K>
-void Solver<D, K>::receive_halo(Real search_h, Real widen) {
-    const Real support = K::support, margin = Real(1.25) * widen;
+void Solver<D, K>::receive_halo(Real search_h, Real widen, Real h_cell) {
+    const Real support = K::support;
+    m_margin = Real(1.25) * widen;
+    // Between rebuilds a particle and its neighbours close in by up to half the skin.
+    m_skin = m_set.verlet_skin * support * h_cell;
+    m_disp = 0;
     m_reach =
-        support * std::min(search_h, margin * engine::gather_factor * engine::max_h(m_p, m_own));
+        support * std::min(search_h, m_margin * engine::gather_factor * engine::max_h(m_p, m_own)) +
+        m_skin;
     const auto regions = all_regions(region_of(m_p.x, m_own, m_reach));
     const auto ranks = std::size_t(world_size()), me = std::size_t(world_rank());
     m_sent.assign(ranks, {});
     m_h_sent.assign(m_p.h.begin(), m_p.h.begin() + std::ptrdiff_t(m_own));
+    m_x_ref.assign(m_p.x.begin(), m_p.x.begin() + std::ptrdiff_t(m_own));
     for (std::size_t i = 0; i < m_own; ++i) {
-        const Real own_reach = margin * support * m_p.h[i];
+        const Real own_reach = m_margin * support * m_p.h[i] + m_skin;
         for (std::size_t r = 0; r < ranks; ++r) {
             if (r == me || regions[r].occupied == 0) continue;
             // A little wider than needed: a particle too many changes no sum.
@@ -113,7 +135,6 @@ void Solver<D, K>::receive_halo(Real search_h, Real widen) {
     ++m_comm.halo_rounds;
     const Received got = exchange(send);
     const std::size_t halo = got.offset.back() / record_bytes(m_p, mask);
-    m_comm.halo = halo;
     m_n = m_own + halo;
     resize_columns(m_p, columns_with(m_p, engine::sorted), m_n);
     detail::unpack_all(m_p, mask, got, [&](std::size_t m) { return m_own + m; });
@@ -132,31 +153,25 @@ void Solver<D, K>::receive_halo(Real search_h, Real widen) {
             m_halo_slot[perm[k] - m_own] = k;
         }
     }
+    // New indices: the Verlet lists are built again.
+    m_cache.invalidate();
     m_merged = true;
 }
 
 template <int D, class K>
-bool Solver<D, K>::halo_covered(Real widen) const {
-    const Real margin = Real(1.25) * widen;
+bool Solver<D, K>::halo_covered() const {
+    // Every particle within a gather of one of this rank's particles was, at the rebuild,
+    // within that gather plus twice the displacement since of the region.
     for (std::size_t k = 0; k < m_own; ++k) {
         const std::size_t i = m_own_slot[k];
-        if (m_cache.kept_radius(i) > m_reach) return false;
-        if (m_p.h[i] > margin * m_h_sent[k]) return false;
+        if (m_cache.kept_radius(i) + 2 * m_disp > m_reach) return false;
+        if (m_p.h[i] > m_margin * m_h_sent[k]) return false;
     }
     return true;
 }
 
 template <int D, class K>
-void Solver<D, K>::refresh_halo() {
-    ColumnMask mask = 0;
-    {
-        unsigned k = 0;
-        m_p.for_each_column([&](auto &col) {
-            if ((engine::roles_of<decltype(col)> & engine::ghost_after_density) != 0)
-                mask |= 1u << k;
-            ++k;
-        });
-    }
+void Solver<D, K>::refresh_halo(ColumnMask mask) {
     const auto ranks = std::size_t(world_size());
     std::vector<std::vector<char>> send(ranks);
     auto slot = [&](std::size_t i) { return m_own_slot[i]; };
