@@ -4,8 +4,10 @@
 #   timing: N^3 particles to t = STEPS_END, REPEATS times each of 1 rank x 1 thread (no mpirun),
 #           1 rank x 2 threads, 2 ranks x 1 thread, 1 rank x 1 thread under mpirun, alternating;
 #           prints each run's seconds per step (run.json) and the medians.
-#   comm:   N^3 particles, 6 steps, each rank count: median over the steps of the bytes sent per
-#           step (all ranks) and of the halo particles over all particles.
+#   comm:   N^3 particles, STEPS steps of 1e-5 (default 6; environment variable STEPS), each
+#           rank count: median over the steps after the first of the bytes sent per step (all
+#           ranks), of the halo particles over all particles and of the largest work of a rank
+#           over the mean.
 set -euo pipefail
 particula=$1
 mode=$2
@@ -18,7 +20,7 @@ per_step() { # run dir -> seconds per step
 }
 if [[ $mode == timing ]]; then
   n=$3 t_end=$4 repeats=$5
-  common=(run sedov_3d --set particles.count="$n" --set time.end="$t_end" --set "output.times=[$t_end]"
+  common=(run sedov_3d --set sph.time_steps=global --set particles.count="$n" --set time.end="$t_end" --set "output.times=[$t_end]"
           --set output.initial=false)
   declare -A runs
   for rep in $(seq "$repeats"); do
@@ -40,17 +42,20 @@ PY
 else
   n=$3
   shift 3
+  t_end=$("$python" -c "print(${STEPS:-6} * 1e-5)")
   for r in "$@"; do
-    OMP_NUM_THREADS=1 mpirun --oversubscribe -np "$r" "$particula" run sedov_3d --set particles.count="$n" \
-      --set sph.dt_max=1e-5 --set time.end=6e-5 --set "output.times=[6e-5]" \
+    OMP_NUM_THREADS=1 mpirun --oversubscribe -np "$r" "$particula" run sedov_3d --set sph.time_steps=global --set particles.count="$n" \
+      --set sph.dt_max=1e-5 --set time.end="$t_end" --set "output.times=[$t_end]" \
       --set output.diagnostics_every=1 --output "$tmp/r$r" --threads 1 >/dev/null 2>&1
     "$python" - "$tmp/r$r/diagnostics.csv" "$n" "$r" <<'PY'
 import csv, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1])))[1:]
 b = statistics.median(float(r["bytes_sent"]) for r in rows)
 h = statistics.median(float(r["halo_fraction"]) for r in rows)
+w = statistics.median(float(r["imbalance"]) for r in rows)
 n = int(sys.argv[2]) ** 3
-print(f"{sys.argv[2]}^3 R={sys.argv[3]}: {b/1e6:.2f} MB per step ({b/n:.1f} B per particle), halo {h:.3f} of the particles")
+print(f"{sys.argv[2]}^3 R={sys.argv[3]}: {b/1e6:.2f} MB per step ({b/n:.1f} B per particle), "
+      f"halo {h:.3f} of the particles, imbalance {w:.3f}, {len(rows)} steps")
 PY
   done
 fi

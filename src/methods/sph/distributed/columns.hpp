@@ -29,6 +29,18 @@ ColumnMask columns_with(engine::Particles<D> &p, unsigned roles) {
     return or_all(mask);
 }
 
+/// The columns with any of the roles, empty or not (no communication).
+template <int D>
+ColumnMask columns_with_role(engine::Particles<D> &p, unsigned roles) {
+    ColumnMask mask = 0;
+    unsigned k = 0;
+    p.for_each_column([&](auto &col) {
+        if ((engine::roles_of<decltype(col)> & roles) != 0) mask |= 1u << k;
+        ++k;
+    });
+    return mask;
+}
+
 /// The bit of each column named by its member, for masks made by hand.
 template <int D, class Col>
 ColumnMask column_bit(engine::Particles<D> &p, const Col &member) {

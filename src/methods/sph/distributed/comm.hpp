@@ -35,6 +35,10 @@ inline Real max_all(Real v) {
     MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     return v;
 }
+/// Each of the values replaced by its maximum over the ranks.
+inline void max_all_n(Real *values, int count) {
+    MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+}
 /// Sum of integers over the ranks (exact).
 inline std::uint64_t sum_all(std::uint64_t v) {
     MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
@@ -64,36 +68,58 @@ struct Received {
 };
 
 /// Sends send[r] to rank r (nothing to itself) and receives from every rank, with the byte
-/// counts exchanged first.  Counts per pair of ranks must fit an int (2 GiB).
-inline Received exchange(const std::vector<std::vector<char>> &send) {
-    const int ranks = world_size();
-    std::vector<int> scount(static_cast<std::size_t>(ranks)),
-        rcount(static_cast<std::size_t>(ranks));
-    std::vector<int> sdispl(static_cast<std::size_t>(ranks) + 1, 0),
-        rdispl(static_cast<std::size_t>(ranks) + 1, 0);
-    for (int r = 0; r < ranks; ++r) {
-        const std::size_t bytes = send[std::size_t(r)].size();
-        if (bytes > std::size_t(INT32_MAX))
-            throw RunError("sph: more than 2 GiB of particles for one rank in one exchange");
-        scount[std::size_t(r)] = int(bytes);
+/// counts exchanged first (MPI_Alltoall, then MPI_Alltoallv).  Counts per pair of ranks must
+/// fit an int (2 GiB).  The buffers are kept from one exchange to the next, so that the
+/// exchanges of every step allocate (and fault in) no memory once they have reached their size.
+class Exchange {
+public:
+    /// The buffers to fill, one per rank, emptied (their capacity kept).
+    std::vector<std::vector<char>> &buffers() {
+        m_send.resize(std::size_t(world_size()));
+        for (auto &b : m_send) b.clear();
+        return m_send;
     }
-    MPI_Alltoall(scount.data(), 1, MPI_INT, rcount.data(), 1, MPI_INT, MPI_COMM_WORLD);
-    std::vector<char> out;
-    for (int r = 0; r < ranks; ++r) {
-        sdispl[std::size_t(r) + 1] = sdispl[std::size_t(r)] + scount[std::size_t(r)];
-        rdispl[std::size_t(r) + 1] = rdispl[std::size_t(r)] + rcount[std::size_t(r)];
+    /// Bytes in the buffers.
+    std::size_t bytes() const {
+        std::size_t total = 0;
+        for (const auto &b : m_send) total += b.size();
+        return total;
     }
-    std::vector<char> packed(std::size_t(sdispl.back()));
-    for (int r = 0; r < ranks; ++r)
-        std::copy(send[std::size_t(r)].begin(), send[std::size_t(r)].end(),
-                  packed.begin() + sdispl[std::size_t(r)]);
-    Received got;
-    got.bytes.resize(std::size_t(rdispl.back()));
-    MPI_Alltoallv(packed.data(), scount.data(), sdispl.data(), MPI_BYTE, got.bytes.data(),
-                  rcount.data(), rdispl.data(), MPI_BYTE, MPI_COMM_WORLD);
-    got.offset.assign(rdispl.begin(), rdispl.end());
-    return got;
-}
+    /// Exchanges the buffers; what came is valid until the next exchange.
+    const Received &run() {
+        const auto ranks = std::size_t(world_size());
+        m_scount.assign(ranks, 0);
+        m_rcount.assign(ranks, 0);
+        m_sdispl.assign(ranks + 1, 0);
+        m_rdispl.assign(ranks + 1, 0);
+        for (std::size_t r = 0; r < ranks; ++r) {
+            const std::size_t bytes = m_send[r].size();
+            if (bytes > std::size_t(INT32_MAX))
+                throw RunError("sph: more than 2 GiB of particles for one rank in one exchange");
+            m_scount[r] = int(bytes);
+        }
+        MPI_Alltoall(m_scount.data(), 1, MPI_INT, m_rcount.data(), 1, MPI_INT, MPI_COMM_WORLD);
+        for (std::size_t r = 0; r < ranks; ++r) {
+            m_sdispl[r + 1] = m_sdispl[r] + m_scount[r];
+            m_rdispl[r + 1] = m_rdispl[r] + m_rcount[r];
+        }
+        m_packed.resize(std::size_t(m_sdispl.back()));
+        for (std::size_t r = 0; r < ranks; ++r)
+            std::copy(m_send[r].begin(), m_send[r].end(), m_packed.begin() + m_sdispl[r]);
+        m_got.bytes.resize(std::size_t(m_rdispl.back()));
+        MPI_Alltoallv(m_packed.data(), m_scount.data(), m_sdispl.data(), MPI_BYTE,
+                      m_got.bytes.data(), m_rcount.data(), m_rdispl.data(), MPI_BYTE,
+                      MPI_COMM_WORLD);
+        m_got.offset.assign(m_rdispl.begin(), m_rdispl.end());
+        return m_got;
+    }
+
+private:
+    std::vector<std::vector<char>> m_send;
+    std::vector<int> m_scount, m_rcount, m_sdispl, m_rdispl;
+    std::vector<char> m_packed;
+    Received m_got;
+};
 
 /// Runs f on every rank; a RunError on any of them is thrown on all, with the message of the
 /// lowest rank that failed, so that no rank waits in a collective call for one that left.

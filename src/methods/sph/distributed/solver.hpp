@@ -41,6 +41,7 @@
 #include "engine/common.hpp"
 #include "engine/density.hpp"
 #include "engine/eos.hpp"
+#include "engine/finite.hpp"
 #include "engine/forces.hpp"
 #include "engine/neighbour_cache.hpp"
 #include "engine/particles.hpp"
@@ -128,7 +129,10 @@ private:
     std::vector<engine::PairData<D>> m_pair;
     engine::NeighbourCache<D, Grid> m_cache;
     Decomposition m_dec;
-    std::vector<std::uint64_t> m_work; ///< per particle of this rank, from the last step
+    Exchange m_exchange;
+    mutable std::vector<int> m_sample_counts; ///< of the median's sample, per rank
+    std::vector<Real> m_h_start;              ///< h before a density loop, to start it again
+    std::vector<std::uint64_t> m_work;        ///< per particle of this rank, from the last step
     Real m_imbalance = 1;
     // The halo: what this rank sent to each rank (its particle numbers before the merge),
     // where its particles and the received ones went in the merged order, the reaches.
@@ -155,7 +159,7 @@ Solver<D, K>::Solver(InitialData<D> init, const Settings &settings)
     : m_set(settings), m_box(init.box), m_boundaries(init.box, init.boundary), m_eos(settings) {
     // Mirror particles change every step: with walls no Verlet lists, every step a rebuild.
     if (m_boundaries.has_walls()) m_set.verlet_skin = 0;
-    m_cache.max_over_processes = &max_all;
+    m_cache.max_over_processes = &max_all_n;
     check_initial(init);
     m_total = init.x.size();
     // Every rank read the whole initial data; each starts with an even share of it, then the
@@ -253,7 +257,7 @@ void Solver<D, K>::compute_forces() {
     }
     solve_density(mode, global_median_h());
     thermodynamics();
-    refresh_halo(columns_with(m_p, engine::ghost_after_density));
+    refresh_halo(columns_with_role(m_p, engine::ghost_after_density));
     m_comm.halo = m_n - m_own;
     engine::copy_to_ghosts<engine::ghost_after_density>(m_p, m_n, m_source);
     const Real h_median = global_median_h(), h_max = global_max_h();
@@ -287,7 +291,8 @@ void Solver<D, K>::solve_density(engine::DensityMode mode, Real h_cell) {
     const Real support = K::support;
     Real hmax = global_max_h();
     Real growth = Real(1.5);
-    std::vector<Real> h_start(m_own);
+    std::vector<Real> &h_start = m_h_start;
+    h_start.resize(m_own);
     for (int pass = 0;; ++pass) {
         const Real search_h = growth * hmax;
         for (std::size_t k = 0; k < m_own; ++k) h_start[k] = m_p.h[own(k)];
@@ -342,17 +347,7 @@ template <int D, class K>
 void Solver<D, K>::check_finite() {
     // The smallest identifier with a bad value on any rank, so that the message does not
     // depend on the ranks.
-    auto bad_field = [&](std::size_t i) -> const char * {
-        for (int a = 0; a < D; ++a) {
-            if (!std::isfinite(m_p.x[i][a])) return "position";
-            if (!std::isfinite(m_p.v[i][a])) return "velocity";
-        }
-        if (!std::isfinite(m_p.e[i])) return "internal energy";
-        if (!std::isfinite(m_p.rho[i]) || !(m_p.rho[i] > 0)) return "density";
-        if (!std::isfinite(m_p.h[i])) return "smoothing length";
-        if (!std::isfinite(m_p.p[i])) return "pressure";
-        return nullptr;
-    };
+    auto bad_field = [&](std::size_t i) { return engine::bad_field(m_p, i); };
     std::uint64_t first = ~std::uint64_t(0);
     for (std::size_t k = 0; k < m_own; ++k)
         if (bad_field(own(k)) != nullptr) first = std::min<std::uint64_t>(first, m_p.id[own(k)]);
@@ -381,11 +376,14 @@ Real Solver<D, K>::global_median_h() const {
     std::vector<Real> mine;
     for (std::size_t k = 0; k < m_own; ++k)
         if ((m_p.id[own(k)] - 1) % stride == 0) mine.push_back(m_p.h[own(k)]);
-    const int ranks = world_size();
-    std::vector<int> counts(static_cast<std::size_t>(ranks)),
-        displs(static_cast<std::size_t>(ranks), 0);
+    // Each rank's share of the sample changes only with its particles (migration).
+    std::vector<int> &counts = m_sample_counts;
     const int count = int(mine.size());
-    MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    if (counts.empty()) {
+        counts.resize(static_cast<std::size_t>(world_size()));
+        MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    }
+    std::vector<int> displs(counts.size(), 0);
     for (std::size_t r = 1; r < counts.size(); ++r) displs[r] = displs[r - 1] + counts[r - 1];
     std::vector<Real> hs(std::size_t(displs.back() + counts.back()));
     MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, hs.data(), counts.data(), displs.data(),

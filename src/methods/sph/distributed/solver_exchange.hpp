@@ -36,12 +36,6 @@ std::size_t unpack_all(engine::Particles<D> &p, ColumnMask mask, const Received 
     return done;
 }
 
-inline std::size_t total_bytes(const std::vector<std::vector<char>> &send) {
-    std::size_t b = 0;
-    for (const auto &s : send) b += s.size();
-    return b;
-}
-
 } // namespace detail
 
 template <int D, class K>
@@ -55,7 +49,7 @@ bool Solver<D, K>::needs_rebuild() {
         most[0] = std::max(most[0], norm2(m_box.separation(m_p.x[i], m_x_ref[k])));
         most[1] = std::max(most[1], m_p.h[i] / m_h_sent[k]);
     }
-    MPI_Allreduce(MPI_IN_PLACE, most.data(), 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    max_all_n(most.data(), 2);
     m_disp = std::sqrt(most[0]);
     return 4 * m_disp > m_skin || most[1] > Real(1.1);
 }
@@ -84,14 +78,14 @@ void Solver<D, K>::migrate() {
         (r == me ? stay : out[std::size_t(r)]).push_back(i);
     }
     const ColumnMask mask = columns_with(m_p, engine::sorted);
-    std::vector<std::vector<char>> send(ranks);
+    auto &send = m_exchange.buffers();
     auto same = [](std::size_t i) { return i; };
     for (std::size_t r = 0; r < ranks; ++r) {
         if (!out[r].empty()) pack(m_p, mask, out[r], same, send[r]);
         m_comm.migrated += out[r].size();
     }
-    m_comm.bytes_sent += detail::total_bytes(send);
-    const Received got = exchange(send);
+    m_comm.bytes_sent += m_exchange.bytes();
+    const Received &got = m_exchange.run();
     select(m_p, m_own, stay);
     const std::size_t kept = stay.size();
     const std::size_t arrived =
@@ -99,6 +93,7 @@ void Solver<D, K>::migrate() {
     resize_columns(m_p, mask, kept + arrived);
     detail::unpack_all(m_p, mask, got, [&](std::size_t m) { return kept + m; });
     m_own = m_n = kept + arrived;
+    m_sample_counts.clear();
 }
 
 template <int D, class K>
@@ -127,13 +122,13 @@ void Solver<D, K>::receive_halo(Real search_h, Real widen, Real h_cell) {
     }
     const ColumnMask mask = column_bit(m_p, m_p.x) | column_bit(m_p, m_p.v) |
                             column_bit(m_p, m_p.m) | column_bit(m_p, m_p.id);
-    std::vector<std::vector<char>> send(ranks);
+    auto &send = m_exchange.buffers();
     auto same = [](std::size_t i) { return i; };
     for (std::size_t r = 0; r < ranks; ++r)
         if (!m_sent[r].empty()) pack(m_p, mask, m_sent[r], same, send[r]);
-    m_comm.bytes_sent += detail::total_bytes(send);
+    m_comm.bytes_sent += m_exchange.bytes();
     ++m_comm.halo_rounds;
-    const Received got = exchange(send);
+    const Received &got = m_exchange.run();
     const std::size_t halo = got.offset.back() / record_bytes(m_p, mask);
     m_n = m_own + halo;
     resize_columns(m_p, columns_with(m_p, engine::sorted), m_n);
@@ -173,12 +168,12 @@ bool Solver<D, K>::halo_covered() const {
 template <int D, class K>
 void Solver<D, K>::refresh_halo(ColumnMask mask) {
     const auto ranks = std::size_t(world_size());
-    std::vector<std::vector<char>> send(ranks);
+    auto &send = m_exchange.buffers();
     auto slot = [&](std::size_t i) { return m_own_slot[i]; };
     for (std::size_t r = 0; r < ranks; ++r)
         if (!m_sent[r].empty()) pack(m_p, mask, m_sent[r], slot, send[r]);
-    m_comm.bytes_sent += detail::total_bytes(send);
-    const Received got = exchange(send);
+    m_comm.bytes_sent += m_exchange.bytes();
+    const Received &got = m_exchange.run();
     detail::unpack_all(m_p, mask, got, [&](std::size_t m) { return m_halo_slot[m]; });
 }
 

@@ -52,10 +52,10 @@ public:
     /// distributed run the others are halo copies of particles another process computes:
     /// neighbours, never walked.
     std::vector<unsigned char> computed;
-    /// In a distributed run: the largest of a value over every process (set by the distributed
-    /// solver), so that every process decides alike when the Verlet lists are rebuilt and which
-    /// lists still cover a radius; empty on one process.
-    Real (*max_over_processes)(Real) = nullptr;
+    /// In a distributed run: replaces each of `count` values by its largest over every process
+    /// (set by the distributed solver), so that every process decides alike when the Verlet
+    /// lists are rebuilt and which lists still cover a radius; empty on one process.
+    void (*max_over_processes)(Real *values, int count) = nullptr;
 
     /// Sizes the per-thread and per-particle arrays of the density loop.
     void prepare(std::size_t n) {
@@ -88,8 +88,10 @@ public:
                     last_disp = std::max(last_disp, norm2(box.separation(x[k], m_x_last[k])));
             }
             if (max_over_processes != nullptr) {
-                max_disp = max_over_processes(max_disp);
-                last_disp = max_over_processes(last_disp);
+                std::array<Real, 2> most{max_disp, last_disp};
+                max_over_processes(most.data(), 2);
+                max_disp = most[0];
+                last_disp = most[1];
             }
             plan.max_disp = std::sqrt(max_disp);
             m_drift += std::sqrt(last_disp);

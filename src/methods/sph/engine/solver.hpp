@@ -24,6 +24,7 @@
 #include "engine/common.hpp"
 #include "engine/density.hpp"
 #include "engine/eos.hpp"
+#include "engine/finite.hpp"
 #include "engine/forces.hpp"
 #include "engine/neighbour_cache.hpp"
 #include "engine/particles.hpp"
@@ -398,15 +399,7 @@ void Solver<D, K, S>::sort_by_cell() {
 
 template <int D, class K, class S>
 const char *Solver<D, K, S>::bad_field(std::size_t i) const {
-    for (int a = 0; a < D; ++a) {
-        if (!std::isfinite(m_p.x[i][a])) return "position";
-        if (!std::isfinite(m_p.v[i][a])) return "velocity";
-    }
-    if (!std::isfinite(m_p.e[i])) return "internal energy";
-    if (!std::isfinite(m_p.rho[i]) || !(m_p.rho[i] > 0)) return "density";
-    if (!std::isfinite(m_p.h[i])) return "smoothing length";
-    if (!std::isfinite(m_p.p[i])) return "pressure";
-    return nullptr;
+    return engine::bad_field(m_p, i);
 }
 
 template <int D, class K, class S>
