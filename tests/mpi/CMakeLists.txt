@@ -11,6 +11,11 @@ particula_mpi_test(sod sod ${short} --set particles.count=100 --set time.end=0.0
 particula_mpi_test(sedov_2d sedov_2d --momentum ${short} --set particles.count=24 --set time.end=0.004 --set "output.times=[0.004]")
 particula_mpi_test(gresho_2d gresho_2d --momentum ${short} --set particles.count=24 --set time.end=0.02 --set "output.times=[0.02]")
 particula_mpi_test(kelvin_helmholtz_2d kelvin_helmholtz_2d --momentum ${short} --set particles.count=24 --set time.end=0.02 --set "output.times=[0.02]")
+# A skin of a fiftieth of the support: a rebuild (migration, a new halo and Verlet lists) every
+# step or two, between steps that walk the lists over the halo kept in place.
+particula_mpi_test(kelvin_helmholtz_2d_rebuilds kelvin_helmholtz_2d --momentum ${short} --set sph.verlet_skin=0.02 --set particles.count=24 --set time.end=0.02 --set "output.times=[0.02]")
 particula_mpi_test(sedov_3d sedov_3d --momentum ${short} --set sph.time_steps=global --set particles.count=10 --set time.end=0.003 --set "output.times=[0.003]")
 add_test(NAME mpi.rank_killed COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_rank_killed.sh" $<TARGET_FILE:particula>)
 set_tests_properties(mpi.rank_killed PROPERTIES LABELS mpi ENVIRONMENT "${mpi_env}" TIMEOUT 120)
+add_test(NAME mpi.halo_kept COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_halo_kept.sh" $<TARGET_FILE:particula>)
+set_tests_properties(mpi.halo_kept PROPERTIES LABELS mpi ENVIRONMENT "${mpi_env}" TIMEOUT 120)
