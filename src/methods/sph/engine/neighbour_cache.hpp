@@ -56,6 +56,10 @@ public:
     /// Per real particle, in a lazy step: how far inside its radius its Verlet list is
     /// complete (infinite: no list in use), set before the density loop.
     std::vector<Real> lazy_slack;
+    /// In a distributed run: replaces each of `count` values by its largest over every process
+    /// (set by the distributed solver), so that every process decides alike when the Verlet
+    /// lists are rebuilt and which lists still cover a radius; empty on one process.
+    void (*max_over_processes)(Real *values, int count) = nullptr;
 
     /// Sizes the per-thread and per-particle arrays of the density loop.
     void prepare(std::size_t n) {
@@ -89,6 +93,7 @@ public:
                 max_disp = std::max(max_disp, norm2(box.separation(x[k], m_x_ref[k])));
                 if (has_last) m_path[k] += std::sqrt(norm2(box.separation(x[k], m_x_last[k])));
             }
+            if (max_over_processes != nullptr) max_over_processes(&max_disp, 1);
             plan.max_disp = std::sqrt(max_disp);
         }
         if (usable) m_x_last.assign(x.begin(), x.end());
