@@ -46,7 +46,7 @@ ScalarHopf::ScalarHopf(flux::Flux flux, Real u_min, Real u_max, Real period, Rea
         throw InputError("Lax-Oleinik solution: the data range must be finite");
     if (!(m_hi > m_lo)) throw InputError("Lax-Oleinik solution: the domain needs lo < hi");
     const flux::Curvature c = m_flux.curvature(u_min, u_max);
-    if (c == flux::Curvature::mixed)
+    if (c == flux::Curvature::mixed || c == flux::Curvature::kink)
         throw InputError(fmt::format("Lax-Oleinik solution: flux '{}' is neither convex nor "
                                      "concave on [{}, {}]",
                                      m_flux.name(), u_min, u_max));

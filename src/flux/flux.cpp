@@ -1,8 +1,10 @@
 #include "particula/flux/flux.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <type_traits>
 #include <utility>
 
@@ -186,10 +188,30 @@ Curvature Flux::curvature(Real lo, Real hi) const {
         pos = pos || g > 0;
         neg = neg || g < 0;
     }
+    if (kink(lo, hi)) return Curvature::kink;
     if (pos && neg) return Curvature::mixed;
     if (pos) return Curvature::convex;
     if (neg) return Curvature::concave;
     return Curvature::linear;
+}
+
+std::optional<std::array<Real, 2>> Flux::kink(Real lo, Real hi) const {
+    // Across a piece [a, b] the change of f' is the integral of f'' (Simpson's rule, exact for
+    // a cubic f and within O((b - a)^4) of the change for a smooth one); a jump of f' that f''
+    // does not account for is a kink (|u - c|, max(u, u^2), ...).
+    constexpr int n = 65;
+    Real scale = 0;
+    for (int k = 0; k <= n; ++k)
+        scale = std::max(scale, std::abs(df(lo + (hi - lo) * Real(k) / n)));
+    for (int k = 0; k < n; ++k) {
+        const Real a = lo + (hi - lo) * Real(k) / n, b = lo + (hi - lo) * Real(k + 1) / n;
+        const Real change = df(b) - df(a);
+        const Real simpson = (b - a) / 6 * (d2f(a) + 4 * d2f(Real(0.5) * (a + b)) + d2f(b));
+        const Real tolerance =
+            Real(0.1) * (std::abs(change) + std::abs(simpson)) + Real(1e-6) * scale;
+        if (std::abs(change - simpson) > tolerance) return std::array<Real, 2>{a, b};
+    }
+    return std::nullopt;
 }
 
 std::vector<Real> Flux::inflections(Real lo, Real hi) const {

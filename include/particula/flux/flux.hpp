@@ -128,8 +128,9 @@ struct FluxParameter {
     Real default_value;
 };
 
-/// Sign of f'' on an interval.
-enum class Curvature { convex, concave, linear, mixed };
+/// Sign of f'' on an interval; `kink`: f' jumps somewhere in it (f is not twice differentiable
+/// there, as |u - c| at c), so that no sign of f'' describes it.
+enum class Curvature { convex, concave, linear, mixed, kink };
 
 /// A flux chosen at run time: one of AllFluxes or a user flux.  Cheap to copy; one dispatch on
 /// the alternative per evaluation.
@@ -190,8 +191,13 @@ public:
     /// (min of f over [uL, uR] if uL <= uR, max over [uR, uL] otherwise).
     Real godunov(Real ul, Real ur) const;
 
-    /// Sign of f'' over [lo, hi], from f'' at the ends and at 64 interior points.
+    /// Sign of f'' over [lo, hi], from f'' at the ends and at 64 interior points; `kink` where
+    /// kink(lo, hi) finds one.
     Curvature curvature(Real lo, Real hi) const;
+
+    /// A piece [a, b] of [lo, hi] (1/65 of it) across which f' changes by more than f''
+    /// accounts for: a kink of f there.  Nothing if f' is continuous at the 66 samples' scale.
+    std::optional<std::array<Real, 2>> kink(Real lo, Real hi) const;
 
     /// The points in (lo, hi) where f'' changes sign (bisection to round-off).
     std::vector<Real> inflections(Real lo, Real hi) const;

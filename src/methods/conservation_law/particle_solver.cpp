@@ -130,6 +130,14 @@ ParticleSolver::ParticleSolver(SolverSettings settings, const std::vector<Real> 
     const auto [umin, umax] = data_range(s, us);
     flux::Curvature c = s.flux.curvature(umin, umax);
     if (c == flux::Curvature::mixed) c = add_inflection_particles(xs, us, umin, umax);
+    if (c == flux::Curvature::kink) {
+        const auto piece = s.flux.kink(umin, umax);
+        throw InputError(fmt::format(
+            "conservation law: flux '{}' has a kink (f' jumps) between u = {} and {}: the "
+            "particle method needs a flux that is convex or concave between inflection points, "
+            "with f' continuous",
+            s.flux.name(), (*piece)[0], (*piece)[1]));
+    }
     if (c == flux::Curvature::linear)
         throw InputError(fmt::format("conservation law: flux '{}' is linear on [{}, {}]",
                                      s.flux.name(), umin, umax));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -13,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "particula/core/error.hpp"
+#include "particula/core/particle_check.hpp"
 #include "particula/core/threads.hpp"
 #include "particula/kernels/kernels.hpp"
 
@@ -272,6 +274,18 @@ void ConservativeSolver2D::check() const {
                                        "t = {} (x = ({}, {}), v = ({}, {}), h = {})",
                                        m_id[i], m_t, m_x[i][0], m_x[i][1], m_v[i][0], m_v[i][1],
                                        m_h[i]));
+    check_particles("2D shallow water", m_x.size(), m_steps, m_t,
+                    [this](std::size_t i) -> std::optional<ParticleFault> {
+                        const auto at = [&] { return std::vector<Real>{m_x[i][0], m_x[i][1]}; };
+                        for (int a = 0; a < 2; ++a)
+                            if (m_opt.boundary[std::size_t(a)] == Boundary::wall &&
+                                !between_walls(m_x[i][a], m_opt.lo[a], m_opt.hi[a]))
+                                return ParticleFault{m_id[i], at(), "position", m_x[i][a],
+                                                     walls_rule(m_opt.lo[a], m_opt.hi[a])};
+                        if (!(m_h[i] > 0))
+                            return ParticleFault{m_id[i], at(), "depth", m_h[i], "must be > 0"};
+                        return std::nullopt;
+                    });
 }
 
 Totals2D ConservativeSolver2D::totals() const {

@@ -1,10 +1,12 @@
-// Checkpoints of both shallow-water solvers: every member that changes while they run, as raw
+// Checkpoints of the shallow-water solvers: every member that changes while they run, as raw
 // bytes (the work arrays of one evaluation are rebuilt by the next).
 #include <array>
 #include <span>
+#include <utility>
 
 #include "particula/core/error.hpp"
 #include "particula/methods/shallow_water/conservative.hpp"
+#include "particula/methods/shallow_water/conservative_2d.hpp"
 #include "particula/methods/shallow_water/solver.hpp"
 
 namespace particula::shallow_water {
@@ -69,6 +71,48 @@ void ConservativeSolver::load_state(io::StateReader &r) {
     m_wall_impulse = balances[0];
     m_bed_impulse = balances[1];
     m_outflow = balances[2];
+}
+
+void ConservativeSolver2D::save_state(io::StateWriter &w) const {
+    w.array("sw2.x", m_x);
+    w.array("sw2.v", m_v);
+    w.array("sw2.acc", m_acc);
+    for (const auto &[name, col] : {std::pair{"sw2.V", &m_V},
+                                    {"sw2.h", &m_h},
+                                    {"sw2.a", &m_a},
+                                    {"sw2.l", &m_l},
+                                    {"sw2.b", &m_b},
+                                    {"sw2.vsig", &m_vsig}})
+        w.array(name, *col);
+    w.array("sw2.id", m_id);
+    w.value("sw2.time", m_t);
+    w.value("sw2.steps", m_steps);
+    w.value("sw2.lmax", m_lmax);
+    w.value("sw2.vectors",
+            std::array<Vec2, 4>{m_wall_impulse, m_bed_impulse, m_wall_force, m_bed_force});
+}
+
+void ConservativeSolver2D::load_state(io::StateReader &r) {
+    r.array_into("sw2.x", m_x);
+    const std::size_t n = m_x.size();
+    r.array_into("sw2.v", m_v, n);
+    r.array_into("sw2.acc", m_acc, n);
+    for (const auto &[name, col] : {std::pair{"sw2.V", &m_V},
+                                    {"sw2.h", &m_h},
+                                    {"sw2.a", &m_a},
+                                    {"sw2.l", &m_l},
+                                    {"sw2.b", &m_b},
+                                    {"sw2.vsig", &m_vsig}})
+        r.array_into(name, *col, n);
+    r.array_into("sw2.id", m_id, n);
+    m_t = r.value<Real>("sw2.time");
+    m_steps = r.value<std::size_t>("sw2.steps");
+    m_lmax = r.value<Real>("sw2.lmax");
+    const auto vectors = r.value<std::array<Vec2, 4>>("sw2.vectors");
+    m_wall_impulse = vectors[0];
+    m_bed_impulse = vectors[1];
+    m_wall_force = vectors[2];
+    m_bed_force = vectors[3];
 }
 
 } // namespace particula::shallow_water

@@ -194,3 +194,26 @@ TEST(Flux, CurvatureAndInflection) {
     EXPECT_NEAR(bl.d2f(infl[0]), 0.0, 1e-12);
     EXPECT_TRUE(Flux::quartic().inflections(-1, 1).empty()); // f'' = 3u^2 does not change sign
 }
+
+TEST(Flux, AKinkIsNeitherLinearNorConvex) {
+    // |u - 1/2| has f'' = 0 wherever it is defined, but f' jumps from -1 to 1 at 1/2.
+    const Flux kinked = Flux::from_spec("abs(u-0.5)");
+    EXPECT_EQ(kinked.curvature(0, 1), Curvature::kink);
+    const auto piece = kinked.kink(0, 1);
+    ASSERT_TRUE(piece.has_value());
+    EXPECT_LE((*piece)[0], 0.5);
+    EXPECT_GE((*piece)[1], 0.5);
+    EXPECT_EQ(kinked.curvature(0.6, 1), Curvature::linear); // one side of the kink only
+    // A kink on top of a curvature, and one at a sample point (u = 0 is the 33rd of [-1, 1]).
+    EXPECT_EQ(Flux::from_spec("u^2 + abs(u - 0.3)").curvature(-1, 1), Curvature::kink);
+    EXPECT_EQ(Flux::from_spec("max(u, 0)").curvature(-1, 1), Curvature::kink);
+    // Smooth fluxes have none, the stiff ones included.
+    EXPECT_FALSE(Flux::burgers().kink(-1, 1));
+    EXPECT_FALSE(Flux::buckley_leverett(0.5).kink(0, 1));
+    EXPECT_FALSE(Flux::buckley_leverett(0.01).kink(0, 1));
+    EXPECT_FALSE(Flux::from_spec("u^5").kink(-1, 1));
+    EXPECT_FALSE(Flux::from_spec("exp(10*u)").kink(-1, 1));
+    EXPECT_FALSE(Flux::from_spec("sin(u)").kink(-3.14159, 3.14159));
+    EXPECT_FALSE(Flux::from_spec("u + 2").kink(-1, 1));
+    EXPECT_EQ(Flux::from_spec("u + 2").curvature(-1, 1), Curvature::linear);
+}

@@ -33,9 +33,6 @@ struct RestartCase {
     std::string label;
     std::string file;
     std::vector<std::string> set;
-    /// The earliest saved step that must continue bit for bit (individual SPH time steps: a
-    /// state saved before the first step does not yet, see docs/reliability.md).
-    std::size_t first_step = 0;
 };
 
 std::ostream &operator<<(std::ostream &os, const RestartCase &c) { return os << c.label; }
@@ -100,7 +97,6 @@ TEST_P(Restart, ContinuesBitForBitFromAnySavedStep) {
     const std::string end_snapshot = snapshot_bytes(a.sim->snapshot());
     for (const std::size_t k : {std::size_t(0), std::size_t(1), n / 3, 2 * n / 3 + 1})
         for (const int threads : {1, 2}) {
-            if (k < c.first_step) continue;
             SCOPED_TRACE(testing::Message()
                          << "saved at step " << k << " of " << n << ", " << threads << " threads");
             omp_set_num_threads(threads);
@@ -152,14 +148,14 @@ const std::vector<RestartCase> cases = {
     {"shallow_water_mls",
      "dam_break_wet",
      {"particles.count=200", "shallow_water.scheme=\"mls\"", "time.end=5"}},
+    {"shallow_water_2d", "dam_break_radial", {"particles.count=12", "time.end=0.03"}},
     {"sph_1d", "sod", {"particles.count=80", "time.end=0.05"}},
     {"sph_2d", "gresho_2d", {"particles.count=16", "time.end=0.05"}},
     {"sph_3d", "sedov_3d", {"particles.count=10", "time.end=0.008"}},
     // sedov_3d steps on individual time-step bins; a 2D blast with them too:
     {"sph_2d_individual",
      "sedov_2d",
-     {"particles.count=24", "time.end=0.01", "sph.time_steps=\"individual\""},
-     1},
+     {"particles.count=24", "time.end=0.01", "sph.time_steps=\"individual\""}},
 };
 
 /// x doubles every step of 0.1; step `fail` makes it NaN (and throws, as the methods do).
@@ -238,6 +234,6 @@ TEST(FailedRun, WritesItsLastFiniteStateAsASnapshotAndACheckpoint) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryMethodFamily, Restart, ::testing::ValuesIn(cases),
-                         [](const auto &info) { return info.param.label; });
+                         [](const auto &case_info) { return case_info.param.label; });
 
 } // namespace

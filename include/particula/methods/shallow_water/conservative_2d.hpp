@@ -39,6 +39,7 @@
 #include "particula/core/box.hpp"
 #include "particula/core/types.hpp"
 #include "particula/core/vec.hpp"
+#include "particula/io/state.hpp"
 #include "particula/methods/shallow_water/solver.hpp"
 #include "particula/neighbours/cell_list.hpp"
 
@@ -102,6 +103,11 @@ public:
     const std::vector<Vec2> &accelerations() const { return m_acc; }
     const Vec2 &wall_force() const { return m_wall_force; }
     const Vec2 &bed_force() const { return m_bed_force; }
+
+    /// Checkpoints (state.cpp): every member that carries from step to step, the smoothing
+    /// lengths among them (the next solve starts from them) and the forces of now.
+    void save_state(io::StateWriter &w) const;
+    void load_state(io::StateReader &r);
 
 private:
     void add_ghosts();

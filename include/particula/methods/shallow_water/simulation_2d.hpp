@@ -38,6 +38,11 @@ public:
     /// "depth", "u", "v" at the particles against the exact solution, each error weighted by the
     /// particle's area: L1 = sum_i |e_i| a_i (an integral over the plane).
     std::vector<FieldError> errors() const override;
+    bool save_state(io::StateWriter &w) const override {
+        m_solver.save_state(w);
+        return true;
+    }
+    void load_state(io::StateReader &r) override { m_solver.load_state(r); }
 
     const ConservativeSolver2D &solver() const { return m_solver; }
 

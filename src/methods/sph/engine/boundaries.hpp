@@ -25,6 +25,9 @@ public:
         return walls;
     }
 
+    /// Whether axis a is bounded by reflecting walls.
+    bool wall(int a) const { return m_kinds[std::size_t(a)] == Boundary::wall; }
+
     /// A particle that crossed a wall is reflected back with its normal velocity reversed
     /// (only happens with steps too large for the wall pressure to act); then the periodic wrap.
     void reflect(Vec<D> &x, Vec<D> &v, Vec<D> &vh) const {

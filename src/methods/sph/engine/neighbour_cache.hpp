@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <omp.h>
@@ -170,6 +171,38 @@ public:
         m_vl[0].resize(storage[0], 0); // the old lists' place, as the saved run held it
         m_built = storage[1];
         m_drift = r.value<Real>("sph.verlet_drift_sum");
+    }
+
+    /// Checkpoints between two blocks of individual time steps: the next block's limiter walks
+    /// every particle's kept candidates before any density loop, so the first n lists are
+    /// saved (all of them fresh then: the last step of a block has every particle active).
+    /// n = 0 saves none.
+    void save_kept(io::StateWriter &w, std::size_t n) const {
+        std::vector<std::uint32_t> flat;
+        for (std::size_t i = 0; i < n; ++i)
+            flat.insert(flat.end(), kept_list(i), kept_list(i) + m_count[i]);
+        w.array("sph.kept_count",
+                std::vector<std::uint32_t>(m_count.begin(), m_count.begin() + std::ptrdiff_t(n)));
+        w.array("sph.kept_lists", flat);
+    }
+    /// Restores what save_kept wrote, all lists in the first thread's storage.
+    void load_kept(io::StateReader &r) {
+        std::vector<std::uint32_t> count, flat;
+        r.array_into("sph.kept_count", count);
+        r.array_into("sph.kept_lists", flat);
+        if (count.empty()) return;
+        if (m_kept.empty()) m_kept.resize(1);
+        m_owner.assign(count.size(), 0);
+        m_begin.resize(count.size());
+        std::size_t begin = 0;
+        for (std::size_t i = 0; i < count.size(); ++i) {
+            m_begin[i] = begin;
+            begin += count[i];
+        }
+        if (begin != flat.size())
+            throw InputError("sph: the checkpoint's candidate lists do not match their counts");
+        m_count = std::move(count);
+        static_cast<std::vector<std::uint32_t> &>(m_kept[0]) = std::move(flat);
     }
 
     /// At the start of a thread's share of the density loop.

@@ -14,7 +14,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <numeric>
+#include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
@@ -32,6 +34,7 @@
 #include "engine/time_step.hpp"
 #include "particula/core/box.hpp"
 #include "particula/core/error.hpp"
+#include "particula/core/particle_check.hpp"
 #include "particula/core/vec.hpp"
 #include "particula/kernels/kernels.hpp"
 #include "particula/methods/sph/settings.hpp"
@@ -116,6 +119,8 @@ private:
     void thermodynamics();
     void sort_by_cell();
     const char *bad_field(std::size_t i) const;
+    /// A finite particle that is not physical: outside a wall, a density <= 0.
+    std::optional<ParticleFault> physical_fault(std::size_t i) const;
     void check_finite() const;
 
     Settings m_set;
@@ -403,7 +408,7 @@ const char *Solver<D, K, S>::bad_field(std::size_t i) const {
         if (!std::isfinite(m_p.v[i][a])) return "velocity";
     }
     if (!std::isfinite(m_p.e[i])) return "internal energy";
-    if (!std::isfinite(m_p.rho[i]) || !(m_p.rho[i] > 0)) return "density";
+    if (!std::isfinite(m_p.rho[i])) return "density";
     if (!std::isfinite(m_p.h[i])) return "smoothing length";
     if (!std::isfinite(m_p.p[i])) return "pressure";
     return nullptr;
@@ -424,6 +429,25 @@ void Solver<D, K, S>::check_finite() const {
                                    bad_field(first), m_p.id[first], m_step, m_t));
     if (!std::isfinite(m_dt_next) || !(m_dt_next > 0))
         throw RunError(fmt::format("sph: non-finite time step at step {}, t = {}", m_step, m_t));
+    check_particles("sph", m_n, std::size_t(m_step), m_t,
+                    [this](std::size_t i) { return physical_fault(i); });
+}
+
+template <int D, class K, class S>
+std::optional<ParticleFault> Solver<D, K, S>::physical_fault(std::size_t i) const {
+    const Vec<D> &x = m_p.x[i];
+    auto where = [&] {
+        std::vector<Real> at;
+        for (int a = 0; a < D; ++a) at.push_back(x[a]);
+        return at;
+    };
+    for (int a = 0; a < D; ++a)
+        if (m_boundaries.wall(a) && !between_walls(x[a], m_box.lo[a], m_box.hi[a]))
+            return ParticleFault{m_p.id[i], where(), "position", x[a],
+                                 walls_rule(m_box.lo[a], m_box.hi[a])};
+    if (!(m_p.rho[i] > 0))
+        return ParticleFault{m_p.id[i], where(), "density", m_p.rho[i], "must be > 0"};
+    return std::nullopt;
 }
 
 } // namespace particula::sph

@@ -30,6 +30,8 @@ void Solver<D, K, S>::save_state(io::StateWriter &w) const {
     w.value("sph.work", std::array<std::size_t, 2>{m_updates, m_lists_refreshed});
     m_bins.save_state(w);
     w.array("sph.source", m_source); // the first step of a block walks it before rebuilding it
+    const bool between_blocks = m_set.time_steps == TimeSteps::individual && !m_bins.open();
+    m_cache.save_kept(w, between_blocks ? m_n : 0);
 }
 
 template <int D, class K, class S>
@@ -57,6 +59,7 @@ void Solver<D, K, S>::load_state(io::StateReader &r) {
     m_lists_refreshed = work[1];
     m_bins.load_state(r);
     r.array_into("sph.source", m_source);
+    m_cache.load_kept(r);
 }
 
 } // namespace particula::sph
