@@ -18,6 +18,7 @@
 #include "particula/io/hdf5_snapshot.hpp"
 #include "particula/run/build_info.hpp"
 #include "particula/run/registry.hpp"
+#include "particula/run/resume.hpp"
 #include "particula/run/runner.hpp"
 
 namespace particula::python {
@@ -57,10 +58,10 @@ private:
     bool m_installed = false;
 };
 
-py::dict run_case(const std::string &file, const std::vector<std::string> &overrides,
-                  const std::string &output, int threads, bool progress) {
-    run::PreparedRun prepared = prepare(file, overrides);
-    if (!output.empty()) run::check_output_dir(output);
+/// Runs `prepared` into `output` (continuing the driver's state `resume` when given) and
+/// returns its outputs, as run_case and resume_run give them.
+py::dict execute(run::PreparedRun &prepared, const std::string &output, int threads, bool progress,
+                 const run::DriverState *resume = nullptr) {
     if (threads > 0) omp_set_num_threads(threads);
     std::vector<Snapshot> snapshots;
     run::RunOptions options;
@@ -68,6 +69,7 @@ py::dict run_case(const std::string &file, const std::vector<std::string> &overr
     options.progress = progress;
     options.threads = threads;
     options.stop = &g_stop;
+    options.resume = resume;
     options.on_snapshot = [&](std::size_t, const Snapshot &s) { snapshots.push_back(s); };
     run::RunSummary summary;
     {
@@ -96,6 +98,25 @@ py::dict run_case(const std::string &file, const std::vector<std::string> &overr
     d["steps"] = summary.steps;
     d["wall_seconds"] = summary.wall_seconds;
     d["interrupted"] = summary.interrupted;
+    return d;
+}
+
+py::dict run_case(const std::string &file, const std::vector<std::string> &overrides,
+                  const std::string &output, int threads, bool progress) {
+    run::PreparedRun prepared = prepare(file, overrides);
+    if (!output.empty()) run::check_output_dir(output);
+    return execute(prepared, output, threads, progress);
+}
+
+/// particula resume RUN_DIR: the run continued from its newest valid checkpoint; "notes" holds
+/// the checkpoints passed over, "complete" whether nothing was left to run.
+py::dict resume_run(const std::string &dir, const std::vector<std::string> &overrides, int threads,
+                    bool progress) {
+    run::ResumedRun resumed = run::prepare_resume(dir, overrides);
+    py::dict d = execute(resumed.prepared, dir, threads, progress, &resumed.driver);
+    d["checkpoint"] = resumed.checkpoint.string();
+    d["notes"] = resumed.notes;
+    d["complete"] = resumed.complete;
     return d;
 }
 
@@ -190,6 +211,8 @@ void bind_run(py::module_ &m) {
             return d;
         },
         "Validate a case file with overrides; the resolved configuration.");
+    m.def("resume_run", &resume_run, py::arg("dir"), py::arg("overrides"), py::arg("threads"),
+          py::arg("progress"));
     m.def("run_case", &run_case, py::arg("file"), py::arg("overrides"), py::arg("output"),
           py::arg("threads"), py::arg("progress"));
     m.def("read_snapshot",

@@ -20,7 +20,7 @@ from . import _particula
 from ._particula import Error, InputError, IoError, RunError, __version__, exact, kernels, sph
 from .case import Case, cases, load_case
 from .initial import make_case, write_ic
-from .run import Run, run
+from .run import Run, resume, run
 from .simulation import Particles, Simulation
 from .snapshot import Snapshot, read
 from .yt_dataset import to_yt
@@ -40,4 +40,4 @@ def methods():
 
 __all__ = ["Case", "Error", "InputError", "IoError", "Particles", "Run", "RunError",
            "Simulation", "Snapshot", "cases", "exact", "kernels", "load_case", "make_case",
-           "methods", "read", "run", "sph", "to_yt", "write_ic", "__version__"]
+           "methods", "read", "resume", "run", "sph", "to_yt", "write_ic", "__version__"]

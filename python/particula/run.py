@@ -68,3 +68,23 @@ def run(case, output=None, threads=None, progress=True):
         raise KeyboardInterrupt(
             f"particula: interrupted at t = {result.snapshots[-1]:.6g}{where}")
     return result
+
+
+def resume(run_dir, set=None, threads=None, progress=True):
+    """Continue the run in `run_dir` from its newest valid checkpoint, as ``particula resume``
+    does (an older one when the newest is damaged: ``notes`` says so): the run goes on to its
+    end, in the same directory, and is the uninterrupted run bit for bit.  `set` may only
+    extend a finished run, ``{"time.end": T}``; any other key raises InputError, as does a
+    directory without a valid checkpoint.  The Run returned holds the outputs written by this
+    part (none for a complete run: ``complete`` is then True)."""
+    run_dir = os.fspath(run_dir)
+    overrides = [f"{k}={v}" for k, v in (set or {}).items()]
+    data = _particula.resume_run(run_dir, overrides, int(threads or 0), bool(progress))
+    result = Run(as_case(os.path.join(run_dir, "case.toml")), data, run_dir)
+    result.checkpoint = data["checkpoint"]
+    result.notes = list(data["notes"])
+    result.complete = bool(data["complete"])
+    if result.interrupted:
+        raise KeyboardInterrupt(
+            f"particula: interrupted; the state reached is in {run_dir}, resume it again")
+    return result

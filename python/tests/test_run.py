@@ -117,3 +117,29 @@ def test_the_gresho_exact_curve_is_the_azimuthal_velocity():
     i = np.argmax(ex["vphi"])
     assert ex["vphi"][i] == pytest.approx(1.0, abs=1e-3) and ex["r"][i] == pytest.approx(0.2, abs=1e-3)
     assert "vphi" in r.errors(-1)
+
+
+def test_resume_continues_a_run_as_the_uninterrupted_run(tmp_path):
+    # A run to 0.05, extended to 0.1 by resume, ends with the particles of a run to 0.1 that
+    # stops at 0.05 too (an output there), bit for bit.
+    sets = {"particles.count": 100}
+    full = particula.run(particula.load_case("sod", **sets, **{"time.end": 0.1,
+                                                               "output.times": [0.05, 0.1]}),
+                         progress=False)
+    short = particula.run(particula.load_case("sod", **sets, **{"time.end": 0.05,
+                                                                "output.times": [0.05]}),
+                          output=tmp_path / "r", progress=False)
+    assert short.snapshots[-1] == 0.05
+    done = particula.resume(tmp_path / "r", progress=False)
+    assert done.complete and len(done.snapshots) == 0
+    more = particula.resume(tmp_path / "r", set={"time.end": 0.1}, progress=False)
+    assert not more.complete
+    assert more.checkpoint.endswith(".state")
+    assert more.snapshots[-1] == 0.1
+    for a, b in [(more.snapshot(-1).position, full.snapshot(-1).position),
+                 (more.snapshot(-1)["rho"], full.snapshot(-1)["rho"])]:
+        assert a.tobytes() == b.tobytes()
+    with pytest.raises(particula.InputError, match="keeps its case"):
+        particula.resume(tmp_path / "r", set={"particles.count": 50}, progress=False)
+    with pytest.raises(particula.InputError):
+        particula.resume(tmp_path / "nothing_here", progress=False)

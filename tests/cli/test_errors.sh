@@ -95,6 +95,8 @@ done
 expect_input_error "a case that cannot start (both pressures 0)" "the case cannot start" \
   run sod "${o[@]}" --set initial.left.p=0 --set initial.right.p=0
 expect_input_error "a negative density" "initial.rho" run $case "${o[@]}" --set 'initial.rho="-1"'
+expect_input_error "a flux with a kink is not linear" "has a kink (f' jumps) between u = " \
+  run burgers_sine "${o[@]}" --set 'equation.flux="abs(u-0.5)"'
 expect_input_error "bathymetry 1/0" "key 'bathymetry'" run lake_at_rest "${o[@]}" --set 'bathymetry="1/0"'
 expect_input_error "a dry initial.depth is named as such" "key 'initial.depth'" run lake_at_rest \
   "${o[@]}" --set initial.kind=expression --set 'initial.depth="0"' --set 'initial.velocity="0"'

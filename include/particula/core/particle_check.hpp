@@ -22,24 +22,25 @@ namespace particula {
 struct ParticleFault {
     std::uint64_t id = 0;       ///< the particle's ID
     std::vector<Real> position; ///< its coordinates (1, 2 or 3)
-    std::string_view what;      ///< the quantity ("position", "depth", "density")
+    std::string_view what;      ///< the quantity ("depth", "density"; empty for a position)
     Real value = 0;             ///< its value (the coordinate out of bounds for a position)
-    std::string rule;           ///< what it breaks ("outside the walls [-1, 2]", "must be >= 0")
+    std::string rule; ///< what it breaks ("x is outside the walls [-1, 2]", "must be >= 0")
 };
 
 /// Whether lo <= x <= hi: a coordinate between two walls (the closed interval: a particle may
 /// rest on a wall).
 inline bool between_walls(Real x, Real lo, Real hi) { return x >= lo && x <= hi; }
 
-/// The rule a coordinate outside [lo, hi] breaks, for ParticleFault::rule.
-inline std::string walls_rule(Real lo, Real hi) {
-    return fmt::format("outside the walls [{}, {}]", lo, hi);
+/// The rule that coordinate `axis` (0, 1, 2: x, y, z) outside [lo, hi] breaks, for
+/// ParticleFault::rule.
+inline std::string walls_rule(int axis, Real lo, Real hi) {
+    return fmt::format("{} is outside the walls [{}, {}]", "xyz"[axis % 3], lo, hi);
 }
 
 /// Calls fault(i) for i = 0 .. n-1 (a std::optional<ParticleFault>, empty for a good particle)
-/// and throws RunError for the first particle with a fault: "METHOD: particle ID at POSITION:
-/// WHAT = VALUE, RULE, at step STEP, t = T".  The lowest index, so that the message does not
-/// depend on the thread count.
+/// and throws RunError for the first particle with a fault: "METHOD: particle ID at x = X:
+/// WHAT = VALUE, RULE, at step STEP, t = T" (a position fault: "... at x = X: RULE, ...").  The
+/// lowest index, so that the message does not depend on the thread count.
 template <class Fault>
 void check_particles(std::string_view method, std::size_t n, std::size_t step, Real t,
                      Fault &&fault) {
@@ -49,8 +50,10 @@ void check_particles(std::string_view method, std::size_t n, std::size_t step, R
         std::string at = fmt::format("x = {}", f->position.at(0));
         for (std::size_t a = 1; a < f->position.size() && a < 3; ++a)
             at += fmt::format(", {} = {}", "xyz"[a], f -> position[a]);
-        throw RunError(fmt::format("{}: particle {} at {}: {} = {}, {}, at step {}, t = {}", method,
-                                   f->id, at, f->what, f->value, f->rule, step, t));
+        const std::string value =
+            f->what.empty() ? "" : fmt::format("{} = {}, ", f->what, f->value);
+        throw RunError(fmt::format("{}: particle {} at {}: {}{}, at step {}, t = {}", method, f->id,
+                                   at, value, f->rule, step, t));
     }
 }
 

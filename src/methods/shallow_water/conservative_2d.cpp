@@ -280,8 +280,8 @@ void ConservativeSolver2D::check() const {
                         for (int a = 0; a < 2; ++a)
                             if (m_opt.boundary[std::size_t(a)] == Boundary::wall &&
                                 !between_walls(m_x[i][a], m_opt.lo[a], m_opt.hi[a]))
-                                return ParticleFault{m_id[i], at(), "position", m_x[i][a],
-                                                     walls_rule(m_opt.lo[a], m_opt.hi[a])};
+                                return ParticleFault{m_id[i], at(), "", m_x[i][a],
+                                                     walls_rule(a, m_opt.lo[a], m_opt.hi[a])};
                         if (!(m_h[i] > 0))
                             return ParticleFault{m_id[i], at(), "depth", m_h[i], "must be > 0"};
                         return std::nullopt;

@@ -326,17 +326,15 @@ Real Solver::advance(Real dt) {
     for (auto &v : m_h) v = std::max(v, Real(0));
     check_finite();
     apply_boundaries();
-    check_particles("shallow water", m_x.size(), m_steps, m_t,
-                    [this](std::size_t i) -> std::optional<ParticleFault> {
-                        const ParticleId id = m_id.empty() ? ParticleId(i + 1) : m_id[i];
-                        if (m_opt.boundary == Boundary::wall &&
-                            !between_walls(m_x[i], m_opt.lo, m_opt.hi))
-                            return ParticleFault{
-                                id, {m_x[i]}, "position", m_x[i], walls_rule(m_opt.lo, m_opt.hi)};
-                        if (!(m_h[i] >= 0))
-                            return ParticleFault{id, {m_x[i]}, "depth", m_h[i], "must be >= 0"};
-                        return std::nullopt;
-                    });
+    check_particles(
+        "shallow water", m_x.size(), m_steps, m_t,
+        [this](std::size_t i) -> std::optional<ParticleFault> {
+            const ParticleId id = m_id.empty() ? ParticleId(i + 1) : m_id[i];
+            if (m_opt.boundary == Boundary::wall && !between_walls(m_x[i], m_opt.lo, m_opt.hi))
+                return ParticleFault{id, {m_x[i]}, "", m_x[i], walls_rule(0, m_opt.lo, m_opt.hi)};
+            if (!(m_h[i] >= 0)) return ParticleFault{id, {m_x[i]}, "depth", m_h[i], "must be >= 0"};
+            return std::nullopt;
+        });
     sort_particles();
     if (m_opt.min_gap > 0) merge_close();
     if (m_opt.max_gap > 0) insert_into_gaps();

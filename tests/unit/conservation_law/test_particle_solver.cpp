@@ -40,10 +40,6 @@ shocks = "{}"
                        flux, ul, ur, n, shocks);
 }
 
-void run_to(particula::Simulation &sim, Real t) {
-    while (sim.time() < t) sim.step(t);
-}
-
 } // namespace
 
 // Remark 19 of Farjoun & Seibold: Riemann problems are solved exactly (shocks after location).

@@ -443,8 +443,8 @@ std::optional<ParticleFault> Solver<D, K, S>::physical_fault(std::size_t i) cons
     };
     for (int a = 0; a < D; ++a)
         if (m_boundaries.wall(a) && !between_walls(x[a], m_box.lo[a], m_box.hi[a]))
-            return ParticleFault{m_p.id[i], where(), "position", x[a],
-                                 walls_rule(m_box.lo[a], m_box.hi[a])};
+            return ParticleFault{m_p.id[i], where(), "", x[a],
+                                 walls_rule(a, m_box.lo[a], m_box.hi[a])};
     if (!(m_p.rho[i] > 0))
         return ParticleFault{m_p.id[i], where(), "density", m_p.rho[i], "must be > 0"};
     return std::nullopt;
