@@ -72,8 +72,12 @@ if(PARTICULA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# The Python package (after enable_testing, so that its pytest files are CTest tests).
-add_subdirectory(python)
+# The Python package (after enable_testing, so that its pytest files are CTest tests).  The
+# sanitizer preset leaves it out: its tests run in the release suite.
+option(PARTICULA_PYTHON "Build the Python package" ON)
+if(PARTICULA_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(PARTICULA_BUILD_BENCH)
   find_package(benchmark REQUIRED)

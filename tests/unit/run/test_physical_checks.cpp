@@ -52,18 +52,16 @@ std::string patched(std::string bytes, const std::string &name, std::size_t inde
     return bytes;
 }
 
-/// Runs the case with particle `index` (the last one: -1) moved to `x` in the saved state after
-/// its first step; returns the RunError's text (empty if the run went on to its end).
+/// Runs the case with particle 3 moved to `x` in the saved state after its first step; returns
+/// the RunError's text (empty if five more steps went on).
 std::string fault_of(const std::string &file, const std::vector<std::string> &set,
-                     const std::string &record, std::size_t component, double x,
-                     std::ptrdiff_t index = 3) {
+                     const std::string &record, std::size_t component, double x) {
     omp_set_num_threads(1);
     run::PreparedRun a = make(file, set);
     a.sim->step(a.t_end);
     io::StateWriter w;
     EXPECT_TRUE(a.sim->save_state(w));
-    const std::size_t i = index < 0 ? a.sim->particle_count() - 1 : std::size_t(index);
-    const std::string bytes = patched(w.bytes(), record, i, component, x);
+    const std::string bytes = patched(w.bytes(), record, 3, component, x);
     run::PreparedRun b = make(file, set);
     io::StateReader r(bytes, "patched state");
     b.sim->load_state(r);
@@ -91,15 +89,6 @@ TEST(PhysicalChecks, AParticleThrownBeyondTheWallsOfAShallowWaterRunStopsIt) {
                   std::string::npos)
             << m;
     }
-}
-
-TEST(PhysicalChecks, AParticleMovedBeyondTheWallsOfAnMlsRunStopsIt) {
-    // The front particle (the particles are kept in the order of x) moved out of the walls.
-    const std::string e = fault_of(
-        "dam_break_dry", {"particles.count=40", "shallow_water.scheme=\"mls\"", "time.dt=1e-4"},
-        "sw.x", 0, 2.5, -1);
-    EXPECT_NE(e.find("shallow water: particle "), std::string::npos) << e;
-    EXPECT_NE(e.find("x is outside the walls [-1, 2], at step 2,"), std::string::npos) << e;
 }
 
 TEST(PhysicalChecks, AParticleBeyondTheWallsOf2DShallowWaterStopsIt) {

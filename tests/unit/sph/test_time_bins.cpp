@@ -135,7 +135,9 @@ TEST(SphTimeBins, EveryParticleIsSynchronisedWhereAStepStops) {
     // The velocities are those of the end of every step: kicked, not predicted, so that a
     // uniform cold region far from the blast has not moved.
     for (std::size_t i = 0; i < sim.size(); ++i)
-        if (norm(sim.x()[i]) > 0.45) ASSERT_LT(norm(sim.v()[i]), 1e-12) << i;
+        if (norm(sim.x()[i]) > 0.45) {
+            ASSERT_LT(norm(sim.v()[i]), 1e-12) << i;
+        }
 }
 
 TEST(SphTimeBins, SedovBlastRightWithTheLimiter) {
@@ -211,7 +213,9 @@ TEST(SphTimeBins, VerletListsRebuiltOneByOneGiveTheFreshQueryResults) {
             used = std::max(used, bins);
         }
         EXPECT_GE(used, 2u);
-        if (skin > 0) EXPECT_GT(sim.lists_refreshed(), 0u);
+        if (skin > 0) {
+            EXPECT_GT(sim.lists_refreshed(), 0u);
+        }
         return std::vector<Vec<3>>(sim.v().begin(), sim.v().end());
     };
     const auto lists = run(0.15), fresh = run(0);
