@@ -148,7 +148,7 @@ const std::vector<RestartCase> cases = {
     {"shallow_water_mls",
      "dam_break_wet",
      {"particles.count=200", "shallow_water.scheme=\"mls\"", "time.end=5"}},
-    {"shallow_water_2d", "dam_break_radial", {"particles.count=12", "time.end=0.03"}},
+    {"shallow_water_2d", "dam_break_radial", {"particles.count=16", "time.end=0.05"}},
     {"sph_1d", "sod", {"particles.count=80", "time.end=0.05"}},
     {"sph_2d", "gresho_2d", {"particles.count=16", "time.end=0.05"}},
     {"sph_3d", "sedov_3d", {"particles.count=10", "time.end=0.008"}},
