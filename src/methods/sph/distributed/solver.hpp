@@ -347,7 +347,10 @@ template <int D, class K>
 void Solver<D, K>::check_finite() {
     // The smallest identifier with a bad value on any rank, so that the message does not
     // depend on the ranks.
-    auto bad_field = [&](std::size_t i) { return engine::bad_field(m_p, i); };
+    auto bad_field = [&](std::size_t i) -> const char * {
+        if (const char *bad = engine::bad_field(m_p, i)) return bad;
+        return m_p.rho[i] > 0 ? nullptr : "density";
+    };
     std::uint64_t first = ~std::uint64_t(0);
     for (std::size_t k = 0; k < m_own; ++k)
         if (bad_field(own(k)) != nullptr) first = std::min<std::uint64_t>(first, m_p.id[own(k)]);

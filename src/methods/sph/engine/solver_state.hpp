@@ -31,6 +31,8 @@ void Solver<D, K, S>::save_state(io::StateWriter &w) const {
     w.value("sph.work", std::array<std::size_t, 3>{m_updates, m_lists_refreshed, m_sorted_at});
     m_bins.save_state(w);
     w.array("sph.source", m_source); // the first step of a block walks it before rebuilding it
+    const bool between_blocks = m_set.time_steps == TimeSteps::individual && !m_bins.open();
+    m_cache.save_kept(w, between_blocks ? m_n : 0);
 }
 
 template <int D, class K, class S>
@@ -60,6 +62,7 @@ void Solver<D, K, S>::load_state(io::StateReader &r) {
     m_sorted_at = work[2];
     m_bins.load_state(r);
     r.array_into("sph.source", m_source);
+    m_cache.load_kept(r);
 }
 
 } // namespace particula::sph
