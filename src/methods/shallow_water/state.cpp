@@ -77,13 +77,7 @@ void ConservativeSolver2D::save_state(io::StateWriter &w) const {
     w.array("sw2.x", m_x);
     w.array("sw2.v", m_v);
     w.array("sw2.acc", m_acc);
-    for (const auto &[name, col] : {std::pair{"sw2.V", &m_V},
-                                    {"sw2.h", &m_h},
-                                    {"sw2.a", &m_a},
-                                    {"sw2.l", &m_l},
-                                    {"sw2.b", &m_b},
-                                    {"sw2.vsig", &m_vsig}})
-        w.array(name, *col);
+    for (const auto &[name, col] : scalar_columns(*this)) w.array(name, *col);
     w.array("sw2.id", m_id);
     w.value("sw2.time", m_t);
     w.value("sw2.steps", m_steps);
@@ -97,13 +91,7 @@ void ConservativeSolver2D::load_state(io::StateReader &r) {
     const std::size_t n = m_x.size();
     r.array_into("sw2.v", m_v, n);
     r.array_into("sw2.acc", m_acc, n);
-    for (const auto &[name, col] : {std::pair{"sw2.V", &m_V},
-                                    {"sw2.h", &m_h},
-                                    {"sw2.a", &m_a},
-                                    {"sw2.l", &m_l},
-                                    {"sw2.b", &m_b},
-                                    {"sw2.vsig", &m_vsig}})
-        r.array_into(name, *col, n);
+    for (const auto &[name, col] : scalar_columns(*this)) r.array_into(name, *col, n);
     r.array_into("sw2.id", m_id, n);
     m_t = r.value<Real>("sw2.time");
     m_steps = r.value<std::size_t>("sw2.steps");

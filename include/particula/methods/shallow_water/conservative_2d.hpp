@@ -34,6 +34,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "particula/core/box.hpp"
@@ -127,6 +128,18 @@ private:
     Bed m_bed;
     std::vector<Vec2> m_x, m_v, m_acc;
     std::vector<Real> m_V, m_h, m_a, m_l, m_b, m_vsig;
+    /// The per-particle scalar columns a checkpoint saves, by their record names (of a const
+    /// solver for saving, of a mutable one for loading).
+    template <class Self>
+    static auto scalar_columns(Self &s) {
+        using Column = decltype(&s.m_V);
+        return std::array<std::pair<const char *, Column>, 6>{{{"sw2.V", &s.m_V},
+                                                               {"sw2.h", &s.m_h},
+                                                               {"sw2.a", &s.m_a},
+                                                               {"sw2.l", &s.m_l},
+                                                               {"sw2.b", &s.m_b},
+                                                               {"sw2.vsig", &s.m_vsig}}};
+    }
     std::vector<ParticleId> m_id;
     Real m_t = 0;
     std::size_t m_steps = 0;
