@@ -6,6 +6,7 @@
 #include <exception>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -35,6 +36,7 @@ void check_totals(const std::vector<Total> &totals, Real t, std::size_t step) {
 /// step before the one that failed (the steps are deterministic).
 struct GoodState {
     std::string method_state;
+    std::string spare; ///< the buffer the next copy is written into (its memory reused)
     DriverState driver;
     double wall = -1;
     double interval = 5; ///< seconds between copies
@@ -221,9 +223,11 @@ void Driver::checkpoint() {
 void Driver::keep_good_state() {
     if (!m_dir) return;
     const double start = wall();
-    io::StateWriter w;
+    io::StateWriter w(std::move(m_good.spare));
     if (!m_sim.save_state(w)) return;
-    m_good = {w.bytes(), state(), wall(), 0};
+    m_good.spare = std::exchange(m_good.method_state, w.take());
+    m_good.driver = state();
+    m_good.wall = wall();
     m_good.interval = std::max(5.0, 50 * (m_good.wall - start));
 }
 

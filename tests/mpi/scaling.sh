@@ -3,7 +3,8 @@
 # per step.  scaling.sh PARTICULA timing N STEPS_END REPEATS | scaling.sh PARTICULA comm N RANKS...
 #   timing: N^3 particles to t = STEPS_END, REPEATS times each of 1 rank x 1 thread (no mpirun),
 #           1 rank x 2 threads, 2 ranks x 1 thread, 1 rank x 1 thread under mpirun, alternating;
-#           prints each run's seconds per step (run.json) and the medians.
+#           prints each run's seconds per step (diagnostics.csv, set-up and output left
+#           out) and the medians.
 #   comm:   N^3 particles, STEPS steps of 1e-5 (default 6; environment variable STEPS), each
 #           rank count: median over the steps after the first of the bytes sent per step (all
 #           ranks), of the halo particles over all particles and of the largest work of a rank
@@ -15,13 +16,20 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 python=/usr/bin/python3
-per_step() { # run dir -> seconds per step
-  "$python" -c "import json,sys; r=json.load(open(sys.argv[1])); print(r['wall_time_s']/r['steps'])" "$1/run.json"
+per_step() { # run dir -> seconds per step between the first and the last diagnostics row (a row
+  # every step), so that neither the set-up nor the output and the final checkpoint count (a
+  # distributed run writes no checkpoint)
+  "$python" - "$1/diagnostics.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+a, b = rows[0], rows[-1]
+print((float(b["wall_s"]) - float(a["wall_s"])) / (int(b["step"]) - int(a["step"])))
+PY
 }
 if [[ $mode == timing ]]; then
   n=$3 t_end=$4 repeats=$5
   common=(run sedov_3d --set sph.time_steps=global --set particles.count="$n" --set time.end="$t_end" --set "output.times=[$t_end]"
-          --set output.initial=false)
+          --set output.initial=false --set output.diagnostics_every=1)
   declare -A runs
   for rep in $(seq "$repeats"); do
     OMP_NUM_THREADS=1 "$particula" "${common[@]}" --output "$tmp/a$rep" --threads 1 >/dev/null 2>&1

@@ -10,12 +10,17 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace particula::io {
 
 class StateWriter {
 public:
+    StateWriter() = default;
+    /// Writes into `buffer`, emptied first: its memory is reused (a state written again and
+    /// again, as the run's in-memory copy, then costs no new allocation).
+    explicit StateWriter(std::string buffer) : m_bytes(std::move(buffer)) { m_bytes.clear(); }
     /// One value of a trivially copyable type (numbers, enums, plain structs).
     template <class T>
     void value(std::string_view name, const T &v) {
@@ -35,6 +40,8 @@ public:
     void text(std::string_view name, std::string_view s) { record(name, 1, s.size(), s.data()); }
 
     const std::string &bytes() const { return m_bytes; }
+    /// The bytes, moved out (the writer is empty after it).
+    std::string take() { return std::move(m_bytes); }
 
 private:
     void record(std::string_view name, std::size_t element, std::size_t count, const void *data);
