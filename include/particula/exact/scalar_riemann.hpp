@@ -5,9 +5,12 @@
 // it follows the lower convex hull of f over [uL, uR], for uL > uR the upper concave hull over
 // [uR, uL] (Oleinik's construction; LeVeque, Finite Volume Methods for Hyperbolic Problems,
 // Sect. 16.1): where the hull touches f there is a rarefaction fan, where it is a chord a shock
-// moving with the chord's slope.  Convex and concave fluxes and fluxes with one inflection point
-// on the data range (Buckley-Leverett) are handled exactly; the tangency point of a
-// shock-rarefaction pair is found by bisection to round-off.
+// moving with the chord's slope.  Any flux that is piecewise convex or concave on the data range
+// is handled: inflection points (Buckley-Leverett has one, a double well two) and kinks where f'
+// jumps (|u - c|).  The hull is found on a dense sampling of the convex pieces, then each
+// chord's ends are moved to where the chord touches f (bisection on the tangency condition) so
+// that shock states and speeds hold to round-off; at a kink in a fan u stays at the kink while
+// x/t passes the jump of f'.
 #include <vector>
 
 #include "particula/core/types.hpp"
@@ -27,7 +30,8 @@ struct ScalarWave {
 
 class ScalarRiemann {
 public:
-    /// Throws InputError if f has more than one inflection point between uL and uR.
+    /// Throws InputError for non-finite data or a flux whose curvature changes sign between
+    /// samples (more often than the 64-sample search for inflection points can separate).
     ScalarRiemann(flux::Flux flux, Real ul, Real ur, Real x0 = 0);
 
     /// w(xi) with xi = (x - x0)/t; at a shock the right state.
