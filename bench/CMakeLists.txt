@@ -27,3 +27,20 @@ particula_add_bench(bench_mls DEPENDS particula::mls)
 particula_add_bench(bench_shallow_water DEPENDS particula::shallow_water particula::exact)
 particula_add_bench(bench_sph DEPENDS particula::sph_engine OpenMP::OpenMP_CXX)
 particula_add_bench(bench_machine DEPENDS OpenMP::OpenMP_CXX)
+
+# Partitioners side by side (the solver's Morton cut against Zoltan's RCB, RIB and HSFC): a
+# plain program, built only where MPI and Zoltan (libtrilinos-zoltan-dev) are found.  The
+# library is found directly: Debian's ZoltanConfig.cmake names Scotch's development libraries,
+# which the Zoltan package does not install.
+find_path(ZOLTAN_INCLUDE_DIR zoltan.h PATH_SUFFIXES trilinos)
+find_library(ZOLTAN_LIBRARY trilinos_zoltan)
+if(PARTICULA_MPI AND ZOLTAN_INCLUDE_DIR AND ZOLTAN_LIBRARY)
+  add_executable(bench_partition bench_partition.cpp)
+  target_include_directories(bench_partition PRIVATE ${ZOLTAN_INCLUDE_DIR}
+                                                     ${PROJECT_SOURCE_DIR}/src/methods/sph)
+  target_link_libraries(bench_partition PRIVATE ${ZOLTAN_LIBRARY} MPI::MPI_CXX hdf5::hdf5
+                                                particula::core)
+  particula_target_options(bench_partition)
+else()
+  message(STATUS "bench: bench_partition skipped (needs PARTICULA_MPI and Zoltan)")
+endif()
