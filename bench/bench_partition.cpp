@@ -24,6 +24,7 @@
 #include <mpi.h>
 #include <zoltan.h>
 
+#include "distributed/cell_boxes.hpp"
 #include "distributed/decomposition.hpp"
 #include "particula/core/box.hpp"
 #include "particula/core/vec.hpp"
@@ -175,8 +176,13 @@ Particles<D> neighbours(const Snapshot &s) {
 
 // The solver's rule (Decomposition::rebalance): the work summed in 2^16 buckets of the Morton
 // curve, part r starting at the bucket where the running sum passes r/R of the total.
+struct Cut {
+    std::vector<int> part;
+    std::vector<std::uint64_t> key_lo; ///< part r holds [key_lo[r], key_lo[r + 1]), 0 = the end
+};
+
 template <int D>
-std::vector<int> morton_parts(const Particles<D> &p, int parts) {
+Cut morton_parts(const Particles<D> &p, int parts) {
     using particula::sph::distributed::key_bits;
     using particula::sph::distributed::morton_key;
     constexpr int bucket_bits = particula::sph::distributed::Decomposition::bucket_bits;
@@ -197,12 +203,16 @@ std::vector<int> morton_parts(const Particles<D> &p, int parts) {
             first[std::size_t(next++)] = b;
         running += hist[b];
     }
-    std::vector<int> part(p.x.size());
+    Cut cut;
+    cut.part.resize(p.x.size());
     for (std::size_t i = 0; i < p.x.size(); ++i) {
         const std::uint64_t b = keys[i] >> shift;
-        part[i] = int(std::upper_bound(first.begin(), first.end(), b) - first.begin()) - 1;
+        cut.part[i] = int(std::upper_bound(first.begin(), first.end(), b) - first.begin()) - 1;
     }
-    return part;
+    for (std::size_t b : first)
+        cut.key_lo.push_back(b >= hist.size() ? 0 : std::uint64_t(b) << shift);
+    cut.key_lo.push_back(0);
+    return cut;
 }
 
 template <int D>
@@ -270,7 +280,7 @@ std::vector<int> zoltan_parts(const Particles<D> &p, int parts, const char *meth
 }
 
 struct Quality {
-    double imbalance = 0, halo = 0, halo_max = 0, halo_box = 0;
+    double imbalance = 0, halo = 0, halo_max = 0, halo_box = 0, halo_cells = -1;
 };
 
 // Distance from x to the box [lo, hi] under the periodic images.
@@ -290,7 +300,8 @@ Real box_distance(const Box<D> &box, const Vec<D> &x, const Vec<D> &lo, const Ve
 }
 
 template <int D>
-Quality quality(const Particles<D> &p, const std::vector<int> &part, int parts) {
+Quality quality(const Particles<D> &p, const std::vector<int> &part, int parts,
+                const std::vector<std::uint64_t> *key_lo) {
     const std::size_t n = p.x.size();
     Quality q;
     std::vector<double> work(std::size_t(parts), 0);
@@ -328,7 +339,7 @@ Quality quality(const Particles<D> &p, const std::vector<int> &part, int parts) 
     // The solver's test: every particle within max(W_r, support h_j) of part r's bounding box,
     // W_r = support x the largest h of r.
     std::vector<Vec<D>> lo(static_cast<std::size_t>(parts)), hi(static_cast<std::size_t>(parts));
-    std::vector<Real> reach(std::size_t(parts), 0);
+    std::vector<Real> reach_of(std::size_t(parts), 0);
     for (int r = 0; r < parts; ++r)
         for (int a = 0; a < D; ++a) {
             lo[std::size_t(r)][a] = std::numeric_limits<Real>::infinity();
@@ -340,16 +351,44 @@ Quality quality(const Particles<D> &p, const std::vector<int> &part, int parts) 
             lo[r][a] = std::min(lo[r][a], p.x[i][a]);
             hi[r][a] = std::max(hi[r][a], p.x[i][a]);
         }
-        reach[r] = std::max(reach[r], support * p.h[i]);
+        reach_of[r] = std::max(reach_of[r], support * p.h[i]);
     }
     std::size_t boxed = 0;
     for (std::size_t i = 0; i < n; ++i)
         for (int r = 0; r < parts; ++r)
             if (r != part[i] &&
                 box_distance(p.box, p.x[i], lo[std::size_t(r)], hi[std::size_t(r)]) <
-                    std::max(reach[std::size_t(r)], support * p.h[i]))
+                    std::max(reach_of[std::size_t(r)], support * p.h[i]))
                 ++boxed;
     q.halo_box = double(boxed) / double(n);
+    if (!key_lo) return q;
+    // The same test against the boxes of each part's Morton cells (at most 32 per part), each
+    // with its own reach.
+    std::vector<std::vector<particula::sph::distributed::CellBox<D>>> cells(
+        static_cast<std::size_t>(parts));
+    for (int r = 0; r < parts; ++r) {
+        std::vector<Vec<D>> mine;
+        std::vector<Real> radius;
+        for (std::size_t i = 0; i < n; ++i)
+            if (part[i] == r) {
+                mine.push_back(p.x[i]);
+                radius.push_back(support * p.h[i]);
+            }
+        cells[std::size_t(r)] = particula::sph::distributed::cell_boxes<D>(
+            mine, radius, mine.size(), p.box, (*key_lo)[std::size_t(r)],
+            (*key_lo)[std::size_t(r) + 1], 32);
+    }
+    std::size_t celled = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        for (int r = 0; r < parts; ++r) {
+            if (r == part[i]) continue;
+            for (const auto &b : cells[std::size_t(r)])
+                if (box_distance(p.box, p.x[i], b.lo, b.hi) < std::max(b.reach, support * p.h[i])) {
+                    ++celled;
+                    break;
+                }
+        }
+    q.halo_cells = double(celled) / double(n);
     return q;
 }
 
@@ -357,24 +396,27 @@ template <int D>
 void compare(const Snapshot &s, const std::vector<int> &counts) {
     const Particles<D> p = neighbours<D>(s);
     std::printf("%zu particles, %zu pairs, %dD\n", p.x.size(), p.pairs.size(), D);
-    std::printf("%-8s %3s %10s %10s %10s %10s %10s\n", "method", "R", "imbalance", "halo",
-                "halo_max", "halo_box", "time_ms");
+    std::printf("%-8s %3s %10s %10s %10s %10s %10s %10s\n", "method", "R", "imbalance", "halo",
+                "halo_max", "halo_box", "halo_cells", "time_ms");
     for (int parts : counts) {
         for (const char *m : {"MORTON", "RCB", "RIB", "HSFC"}) {
             std::vector<double> times;
-            std::vector<int> part;
+            const bool morton = std::string(m) == "MORTON";
+            Cut cut;
             for (int rep = 0; rep < 5; ++rep) {
                 const auto t0 = std::chrono::steady_clock::now();
-                part = std::string(m) == "MORTON" ? morton_parts<D>(p, parts)
-                                                  : zoltan_parts<D>(p, parts, m);
+                if (morton)
+                    cut = morton_parts<D>(p, parts);
+                else
+                    cut.part = zoltan_parts<D>(p, parts, m);
                 times.push_back(
                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                         .count());
             }
             std::sort(times.begin(), times.end());
-            const Quality q = quality<D>(p, part, parts);
-            std::printf("%-8s %3d %10.4f %10.4f %10.4f %10.4f %10.2f\n", m, parts, q.imbalance,
-                        q.halo, q.halo_max, q.halo_box, times[2]);
+            const Quality q = quality<D>(p, cut.part, parts, morton ? &cut.key_lo : nullptr);
+            std::printf("%-8s %3d %10.4f %10.4f %10.4f %10.4f %10.4f %10.2f\n", m, parts,
+                        q.imbalance, q.halo, q.halo_max, q.halo_box, q.halo_cells, times[2]);
         }
     }
 }
