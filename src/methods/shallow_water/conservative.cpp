@@ -14,40 +14,76 @@ namespace particula::shallow_water {
 
 namespace {
 
-Real limited(Limiter l, Real a, Real b) {
-    if (!(a * b > 0)) return 0;
-    const Real s = a > 0 ? 1 : -1;
-    switch (l) {
-    case Limiter::none:
+// The slope limiters without branches (selects the compiler turns into vector blends), so that
+// the reconstruction loop vectorises.
+template <Limiter L>
+Real limited(Real a, Real b) {
+    if constexpr (L == Limiter::minmod) {
+        return a * b > 0 ? std::copysign(std::min(std::abs(a), std::abs(b)), a) : Real(0);
+    } else if constexpr (L == Limiter::mc) {
+        const Real m = std::min(std::min(2 * std::abs(a), 2 * std::abs(b)), 0.5 * std::abs(a + b));
+        return a * b > 0 ? std::copysign(m, a) : Real(0);
+    } else if constexpr (L == Limiter::van_leer) {
+        return a * b > 0 ? 2 * a * b / (a + b) : Real(0);
+    } else {
         return 0;
-    case Limiter::minmod:
-        return s * std::min(std::abs(a), std::abs(b));
-    case Limiter::mc:
-        return s * std::min({2 * std::abs(a), 2 * std::abs(b), 0.5 * std::abs(a + b)});
-    case Limiter::van_leer:
-        return 2 * a * b / (a + b);
     }
-    return 0;
+}
+
+/// The face states of n particles: surface E, velocity U and centre C at j + 1 (a ghost at each
+/// end), depth h, interfaces x, bed bx at the interfaces; limited in the characteristic
+/// variables dw = du +- (g/c) d(eta) of the particle (the linearised Riemann invariants), which
+/// keeps a bore free of overshoots.  Restrict pointers: the loop vectorises.
+template <Limiter L>
+void faces(std::size_t n, Real g, const Real *__restrict E, const Real *__restrict U,
+           const Real *__restrict C, const Real *__restrict h, const Real *__restrict x,
+           const Real *__restrict bx, Real *__restrict hm, Real *__restrict hp, Real *__restrict um,
+           Real *__restrict up) {
+    const Real tiny = std::numeric_limits<Real>::min();
+    for (std::size_t j = 0; j < n; ++j) {
+        const Real len = x[j + 1] - x[j], e = E[j + 1], u = U[j + 1];
+        Real se = 0, su = 0;
+        if constexpr (L != Limiter::none) {
+            const Real k = std::sqrt(g / std::max(h[j], tiny)); // g / c
+            const Real dl = C[j + 1] - C[j], dr = C[j + 2] - C[j + 1];
+            const Real del = (e - E[j]) / dl, der = (E[j + 2] - e) / dr;
+            const Real dul = (u - U[j]) / dl, dur = (U[j + 2] - u) / dr;
+            const Real wp = limited<L>(dul + k * del, dur + k * der);
+            const Real wm = limited<L>(dul - k * del, dur - k * der);
+            su = 0.5 * (wp + wm);
+            se = 0.5 * (wp - wm) / k;
+        }
+        // Face depths: the reconstructed surface less the bed there, never negative.
+        hm[j] = std::max(e - 0.5 * se * len - bx[j], Real(0));
+        hp[j] = std::max(e + 0.5 * se * len - bx[j + 1], Real(0));
+        um[j] = u - 0.5 * su * len, up[j] = u + 0.5 * su * len;
+    }
 }
 
 /// Velocity u* and pressure p* = g h*^2/2 at an interface between the states (hl, ul) and
 /// (hr, ur): the Lagrangian acoustic solution, corrected once with the bore impedance
-/// sqrt(g h_K h* (h_K + h*)/2) on each side that it compresses (h* > h_K).
-std::pair<Real, Real> riemann(Real g, Real hl, Real ul, Real hr, Real ur) {
+/// sqrt(g h_K h* (h_K + h*)/2) on each side that it compresses (h* > h_K).  Both passes are
+/// computed and the result selected, without branches, so that the loop over the interfaces
+/// vectorises; where no side is compressed the second pass repeats the first exactly.
+[[gnu::always_inline]] inline void riemann(Real g, Real hl, Real ul, Real hr, Real ur, Real &us,
+                                           Real &ps) {
     const Real pl = 0.5 * g * hl * hl, pr = 0.5 * g * hr * hr;
-    Real cl = hl * std::sqrt(g * hl), cr = hr * std::sqrt(g * hr);
-    if (!(cl + cr > 0)) return {0.5 * (ul + ur), 0};
-    Real inv = 1 / (cl + cr);
-    Real ps = (cr * pl + cl * pr + cl * cr * (ul - ur)) * inv;
-    if (ps > pl || ps > pr) { // h* > h_K on a side: a bore there
-        const Real hs = std::sqrt(2 * ps / g);
-        if (ps > pl) cl = std::sqrt(0.5 * g * hl * hs * (hl + hs));
-        if (ps > pr) cr = std::sqrt(0.5 * g * hr * hs * (hr + hs));
-        inv = 1 / (cl + cr);
-        ps = (cr * pl + cl * pr + cl * cr * (ul - ur)) * inv;
-    }
-    const Real us = (cl * ul + cr * ur + pl - pr) * inv;
-    return {us, std::max(ps, Real(0))};
+    const Real al = hl * std::sqrt(g * hl), ar = hr * std::sqrt(g * hr);
+    const Real p1 = (ar * pl + al * pr + al * ar * (ul - ur)) * (1 / (al + ar));
+    const Real hs = std::sqrt(2 * std::max(p1, Real(0)) / g);
+    const Real cl = p1 > pl ? std::sqrt(0.5 * g * hl * hs * (hl + hs)) : al;
+    const Real cr = p1 > pr ? std::sqrt(0.5 * g * hr * hs * (hr + hs)) : ar;
+    const Real inv = 1 / (cl + cr);
+    const Real p2 = (cr * pl + cl * pr + cl * cr * (ul - ur)) * inv;
+    const bool wet = al + ar > 0;
+    us = wet ? (cl * ul + cr * ur + pl - pr) * inv : 0.5 * (ul + ur);
+    ps = wet ? std::max(p2, Real(0)) : Real(0);
+}
+
+std::pair<Real, Real> riemann(Real g, Real hl, Real ul, Real hr, Real ur) {
+    Real us = 0, ps = 0;
+    riemann(g, hl, ul, hr, ur, us, ps);
+    return {us, ps};
 }
 
 } // namespace
@@ -95,61 +131,68 @@ void ConservativeSolver::reconstruct(const std::vector<Real> &X, const std::vect
     const std::size_t n = m_V.size();
     const Real L = m_opt.hi - m_opt.lo;
     const bool periodic = m_left == End::periodic;
-    const Real g = m_opt.gravity, tiny = std::numeric_limits<Real>::min();
     m_bx.resize(n + 1), m_bc.resize(n), m_h.resize(n), m_hm.resize(n), m_hp.resize(n);
     m_um.resize(n), m_up.resize(n);
-    auto wrapped = [&](Real x) {
-        return periodic ? m_opt.lo + (x - m_opt.lo) - L * std::floor((x - m_opt.lo) / L) : x;
-    };
-    auto centre = [&](std::size_t j) { return 0.5 * (X[j] + X[j + 1]); };
-    for (std::size_t k = 0; k <= n; ++k) m_bx[k] = m_bed ? m_bed(wrapped(X[k])) : 0;
+    // Surface, velocity and centre of every particle at j + 1, with a ghost at each end: the
+    // periodic image, the wall's mirror, or (a free or open end) a copy that the one-sided
+    // slopes below replace.
+    m_E.resize(n + 2), m_U.resize(n + 2), m_C.resize(n + 2);
+    if (m_bed) {
+        auto wrapped = [&](Real x) {
+            return periodic ? m_opt.lo + (x - m_opt.lo) - L * std::floor((x - m_opt.lo) / L) : x;
+        };
+        for (std::size_t k = 0; k <= n; ++k) m_bx[k] = m_bed(wrapped(X[k]));
+        for (std::size_t j = 0; j < n; ++j) m_bc[j] = m_bed(wrapped(0.5 * (X[j] + X[j + 1])));
+    } else {
+        std::fill(m_bx.begin(), m_bx.end(), Real(0));
+        std::fill(m_bc.begin(), m_bc.end(), Real(0));
+    }
     for (std::size_t j = 0; j < n; ++j) {
         m_h[j] = m_V[j] / (X[j + 1] - X[j]);
-        m_bc[j] = m_bed ? m_bed(wrapped(centre(j))) : 0;
+        m_E[j + 1] = m_h[j] + m_bc[j], m_U[j + 1] = u[j], m_C[j + 1] = 0.5 * (X[j] + X[j + 1]);
     }
-    auto eta = [&](std::size_t j) { return m_h[j] + m_bc[j]; };
-    for (std::size_t j = 0; j < n; ++j) {
-        const Real len = X[j + 1] - X[j], c = centre(j), e = eta(j);
-        Real se = 0, su = 0;
-        // Neighbour values (surface, velocity, centre) on each side; none at a free or open end.
-        Real el = 0, ul = 0, cl = 0, er = 0, ur = 0, cr = 0;
-        bool has_l = j > 0, has_r = j + 1 < n;
-        if (has_l)
-            el = eta(j - 1), ul = u[j - 1], cl = centre(j - 1);
-        else if (m_left == End::periodic)
-            el = eta(n - 1), ul = u[n - 1], cl = centre(n - 1) - L;
-        else if (m_left == End::wall)
-            el = e, ul = -u[j], cl = 2 * X[0] - c;
-        has_l = has_l || m_left == End::periodic || m_left == End::wall;
-        if (has_r)
-            er = eta(j + 1), ur = u[j + 1], cr = centre(j + 1);
-        else if (m_right == End::periodic)
-            er = eta(0), ur = u[0], cr = centre(0) + L;
-        else if (m_right == End::wall)
-            er = e, ur = -u[j], cr = 2 * X[n] - c;
-        has_r = has_r || m_right == End::periodic || m_right == End::wall;
-        if (m_opt.limiter == Limiter::none) {
-        } else if (has_l && has_r) {
-            // Limited in the characteristic variables dw = du +- (g/c) d(eta) of the particle
-            // (the linearised Riemann invariants), which keeps a bore free of overshoots.
-            const Real k = std::sqrt(g / std::max(m_h[j], tiny)); // g / c
-            const Real del = (e - el) / (c - cl), der = (er - e) / (cr - c);
-            const Real dul = (u[j] - ul) / (c - cl), dur = (ur - u[j]) / (cr - c);
-            const Real wp = limited(m_opt.limiter, dul + k * del, dur + k * der);
-            const Real wm = limited(m_opt.limiter, dul - k * del, dur - k * der);
-            su = 0.5 * (wp + wm);
-            se = 0.5 * (wp - wm) / k;
-        } else if (has_l != has_r) {
-            // The particle at a free or open end: the one-sided slopes (at a front, the
-            // velocity extrapolated to the tip, where the depth vanishes).
-            se = has_l ? (e - el) / (c - cl) : (er - e) / (cr - c);
-            su = has_l ? (u[j] - ul) / (c - cl) : (ur - u[j]) / (cr - c);
-        }
-        // Face depths: the reconstructed surface less the bed there, never negative.
-        m_hm[j] = std::max(e - 0.5 * se * len - m_bx[j], Real(0));
-        m_hp[j] = std::max(e + 0.5 * se * len - m_bx[j + 1], Real(0));
-        m_um[j] = u[j] - 0.5 * su * len, m_up[j] = u[j] + 0.5 * su * len;
+    if (periodic) {
+        m_E[0] = m_E[n], m_U[0] = u[n - 1], m_C[0] = m_C[n] - L;
+        m_E[n + 1] = m_E[1], m_U[n + 1] = u[0], m_C[n + 1] = m_C[1] + L;
+    } else {
+        const bool wl = m_left == End::wall, wr = m_right == End::wall;
+        m_E[0] = m_E[1], m_U[0] = wl ? -u[0] : u[0], m_C[0] = 2 * X[0] - m_C[1];
+        m_E[n + 1] = m_E[n], m_U[n + 1] = wr ? -u[n - 1] : u[n - 1];
+        m_C[n + 1] = 2 * X[n] - m_C[n];
     }
+    auto run = [&](auto kernel) {
+        kernel(n, m_opt.gravity, m_E.data(), m_U.data(), m_C.data(), m_h.data(), X.data(),
+               m_bx.data(), m_hm.data(), m_hp.data(), m_um.data(), m_up.data());
+    };
+    switch (m_opt.limiter) {
+    case Limiter::none:
+        run(faces<Limiter::none>);
+        return;
+    case Limiter::minmod:
+        run(faces<Limiter::minmod>);
+        break;
+    case Limiter::mc:
+        run(faces<Limiter::mc>);
+        break;
+    case Limiter::van_leer:
+        run(faces<Limiter::van_leer>);
+        break;
+    }
+    // The particle at a free or open end: the one-sided slopes (at a front, the velocity
+    // extrapolated to the tip, where the depth vanishes).
+    auto one_sided = [&](std::size_t j, std::size_t i) {
+        const Real len = X[j + 1] - X[j], dc = m_C[i + 1] - m_C[j + 1];
+        const Real se = (m_E[i + 1] - m_E[j + 1]) / dc, su = (u[i] - u[j]) / dc;
+        set_faces(j, len, m_E[j + 1], u[j], se, su);
+    };
+    if (m_left == End::free || m_left == End::open) one_sided(0, 1);
+    if (m_right == End::free || m_right == End::open) one_sided(n - 1, n - 2);
+}
+
+void ConservativeSolver::set_faces(std::size_t j, Real len, Real e, Real u, Real se, Real su) {
+    m_hm[j] = std::max(e - 0.5 * se * len - m_bx[j], Real(0));
+    m_hp[j] = std::max(e + 0.5 * se * len - m_bx[j + 1], Real(0));
+    m_um[j] = u - 0.5 * su * len, m_up[j] = u + 0.5 * su * len;
 }
 
 void ConservativeSolver::rates(const std::vector<Real> &X, const std::vector<Real> &u, Rates &out,
@@ -161,9 +204,11 @@ void ConservativeSolver::rates(const std::vector<Real> &X, const std::vector<Rea
     out.du.resize(n);
     std::vector<Real> &p = m_p;
     p.resize(n + 1);
-    for (std::size_t k = 1; k < n; ++k) {
-        const auto [us, ps] = riemann(g, m_hp[k - 1], m_up[k - 1], m_hm[k], m_um[k]);
-        out.dX[k] = us, p[k] = ps;
+    {
+        const Real *hp = m_hp.data(), *up = m_up.data(), *hm = m_hm.data(), *um = m_um.data();
+        Real *dX = out.dX.data(), *pk = p.data();
+        for (std::size_t k = 1; k < n; ++k)
+            riemann(g, hp[k - 1], up[k - 1], hm[k], um[k], dX[k], pk[k]);
     }
     // The two ends.
     const Real hl = m_hm[0], ulf = m_um[0], hr = m_hp[n - 1], urf = m_up[n - 1];
@@ -198,10 +243,14 @@ void ConservativeSolver::rates(const std::vector<Real> &X, const std::vector<Rea
     }
     out.wall_force = m_left == End::periodic ? 0 : p[0] - p[n];
     out.bed_force = 0;
-    for (std::size_t j = 0; j < n; ++j) {
-        const Real bedf = 0.5 * g * (m_hm[j] + m_hp[j]) * (m_bx[j] - m_bx[j + 1]);
-        out.du[j] = (p[j] - p[j + 1] + bedf) / m_V[j];
-        out.bed_force += bedf;
+    if (m_bed) {
+        for (std::size_t j = 0; j < n; ++j) {
+            const Real bedf = 0.5 * g * (m_hm[j] + m_hp[j]) * (m_bx[j] - m_bx[j + 1]);
+            out.du[j] = (p[j] - p[j + 1] + bedf) / m_V[j];
+            out.bed_force += bedf;
+        }
+    } else {
+        for (std::size_t j = 0; j < n; ++j) out.du[j] = (p[j] - p[j + 1]) / m_V[j];
     }
     Real dt = std::numeric_limits<Real>::infinity();
     for (std::size_t j = 0; with_dt && j < n; ++j) {

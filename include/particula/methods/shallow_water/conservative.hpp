@@ -118,6 +118,7 @@ public:
 private:
     enum class End { wall, open, free, periodic };
     void reconstruct(const std::vector<Real> &X, const std::vector<Real> &u);
+    void set_faces(std::size_t j, Real len, Real e, Real u, Real se, Real su);
     void remove_outflow();
     void split_fronts();
     void check(const std::vector<Real> &X, const std::vector<Real> &u) const;
@@ -135,6 +136,7 @@ private:
 
     // Work arrays of one evaluation: interface bed, cell depth and face states.
     std::vector<Real> m_bx, m_bc, m_h, m_hm, m_hp, m_um, m_up;
+    std::vector<Real> m_E, m_U, m_C; // surface, velocity, centre with a ghost at each end
     std::vector<Real> m_p, m_X1, m_u1;
     Rates m_r0, m_r1;
 };
