@@ -143,6 +143,7 @@ std::unique_ptr<Simulation> make_mls(io::Config &cfg, io::KeyReader &r, Options 
     o.viscosity_linear = r.real("viscosity.linear");
     o.viscosity_quadratic = r.real("viscosity.quadratic");
     o.riemann_dissipation = r.real("viscosity.riemann");
+    o.riemann_tvd = r.boolean("viscosity.riemann_tvd");
     const Real ins = r.real("particles.insert_gap");
     const Real mer = r.real("particles.merge_gap");
     if (ins > 0 && ins < 2 * mer)

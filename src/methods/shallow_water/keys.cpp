@@ -224,6 +224,9 @@ std::vector<Key> stepping_keys() {
             .default_by(by_kind("dam_break", 1.0, 0.0), "1 for dam_break, else 0")
             .doc("acoustic Riemann dissipation between neighbours on the jumps left by "
                  "MLS-slope reconstructions, times this (0: off; 1: full)"),
+        Key::boolean("viscosity.riemann_tvd", false)
+            .doc("bound the velocity reconstruction of the Riemann dissipation also by twice "
+                 "the difference to the outer neighbour (MC, TVD)"),
         Key::real("particles.insert_gap", std::nullopt, Bounds::non_negative())
             .default_by(by_kind("dam_break", 2.5, 0.0), "2.5 for dam_break, else 0")
             .doc("insert a particle into every gap wider than this, in initial spacings "

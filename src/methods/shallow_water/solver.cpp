@@ -260,6 +260,10 @@ void Solver::rhs(const std::vector<Real> &y, std::vector<Real> &dydt) {
 
 namespace {
 Real minmod(Real a, Real b) { return a * b <= 0 ? 0 : (std::abs(a) < std::abs(b) ? a : b); }
+/// The TVD bound of the Riemann dissipation acts where neighbours' velocities differ by more
+/// than this times c: at a bore at every resolution, in smooth flow not once the particles
+/// resolve it (the simple wave from N = 100 on: bitwise the same as without the bound).
+constexpr Real tvd_switch = 0.02;
 } // namespace
 
 void Solver::riemann_dissipation(const std::vector<Real> &y, std::vector<Real> &dydt) const {
@@ -278,6 +282,15 @@ void Solver::riemann_dissipation(const std::vector<Real> &y, std::vector<Real> &
         const bool mirror = !periodic && m_epos[i] != p;
         return of_u ? m_ux[i] : (mirror ? -m_etax[i] : m_etax[i]);
     };
+    // The rise of particle p's reconstruction over the gap s to its neighbour: its MLS slope
+    // times s, limited by the difference d to that neighbour; at a sharp jump (`tvd`) the
+    // velocity's also by twice the difference to the particle q on its other side (van Leer's
+    // MC bound): behind a bore, where that side is flat, the velocity jump is left whole.
+    auto rise = [&](std::size_t p, std::size_t q, Real s, Real d, bool of_u, bool tvd) {
+        const Real r = minmod(slope(p, of_u) * s, d);
+        if (!tvd || q >= ne || m_edry[q]) return r;
+        return minmod(r, 2 * (m_eu[p] - m_eu[q]) * s / std::abs(m_ex[p] - m_ex[q]));
+    };
     auto length = [&](std::size_t p) {
         if (p > 0 && p + 1 < ne && !m_edry[p - 1] && !m_edry[p + 1])
             return 0.5 * (m_ex[p + 1] - m_ex[p - 1]);
@@ -289,15 +302,17 @@ void Solver::riemann_dissipation(const std::vector<Real> &y, std::vector<Real> &
         const std::size_t a = m_esrc[p], b = m_esrc[p + 1];
         const bool a_real = m_epos[a] == p, b_real = m_epos[b] == p + 1;
         if (!a_real && !b_real) continue;
-        const Real s = m_ex[p + 1] - m_ex[p];
-        const Real du = m_eu[p + 1] - m_eu[p], deta = m_eeta[p + 1] - m_eeta[p];
-        const Real ju =
-            du - 0.5 * minmod(slope(p, true) * s, du) - 0.5 * minmod(slope(p + 1, true) * s, du);
-        const Real jeta = deta - 0.5 * minmod(slope(p, false) * s, deta) -
-                          0.5 * minmod(slope(p + 1, false) * s, deta);
         const Real hbar = 0.5 * (std::max(m_eh[p], Real(0)) + std::max(m_eh[p + 1], Real(0)));
         if (!(hbar > 0)) continue;
-        const Real cbar = std::sqrt(g * hbar);
+        const Real cbar = std::sqrt(g * hbar), s = m_ex[p + 1] - m_ex[p];
+        const Real du = m_eu[p + 1] - m_eu[p], deta = m_eeta[p + 1] - m_eeta[p];
+        // A sharp jump: the pair's velocities differ by more than tvd_switch c (in smooth flow du
+        // is of order s u_x and falls below it as the particles refine; at a bore it does not).
+        const bool tvd = m_opt.riemann_tvd && std::abs(du) > tvd_switch * cbar;
+        const Real ju =
+            du - 0.5 * (rise(p, p - 1, s, du, true, tvd) + rise(p + 1, p + 2, s, du, true, tvd));
+        const Real jeta = deta - 0.5 * (rise(p, p - 1, s, deta, false, false) +
+                                        rise(p + 1, p + 2, s, deta, false, false));
         const Real pd = -kappa * 0.5 * hbar * cbar * ju;
         const Real ud = -kappa * 0.5 * g / cbar * jeta;
         if (a_real) {

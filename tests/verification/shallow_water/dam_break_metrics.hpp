@@ -17,6 +17,7 @@ struct BoreMeasure {
     /// max (h_j - h_star) / (h_star - h_right) over the particles nearer to the bore than to
     /// the rarefaction's tail (where the exact depth is h_star or h_right)
     Real overshoot = NAN;
+    Real overshoot_at = NAN; ///< where the largest overshoot is
     Real offset() const { return std::abs(position - exact) / spacing; }
 };
 
@@ -35,7 +36,8 @@ inline BoreMeasure measure_bore(const exact::ShallowWaterRiemann &rp, Real hr, R
     const Real from = 0.5 * (rp.x0() + rp.left_tail() * t + m.exact);
     m.overshoot = -1;
     for (std::size_t i = 0; i < x.size(); ++i)
-        if (x[i] > from) m.overshoot = std::max(m.overshoot, (h[i] - hs) / (hs - hr));
+        if (x[i] > from && (h[i] - hs) / (hs - hr) > m.overshoot)
+            m.overshoot = (h[i] - hs) / (hs - hr), m.overshoot_at = x[i];
     return m;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "case_run.hpp"
 #include "dam_break_metrics.hpp"
@@ -19,25 +20,35 @@ inline Real depth_l1(const Simulation &sim) {
     return NAN;
 }
 
-/// dam_break_wet with depths hl | hr at n particles by the MLS scheme: runs to the end, mass
-/// exact, the bore within two local spacings of its exact position.
-inline void check_mls_wet_dam_break(Real hl, Real hr, std::size_t n) {
+/// The overrides that take the overshoot out of the MLS scheme's bores: the Riemann
+/// dissipation's velocity reconstruction bounded by the outer neighbour (TVD) and the linear
+/// pair viscosity raised to 2.5.
+inline std::vector<std::string> without_overshoot() {
+    return {"viscosity.riemann_tvd=true", "viscosity.linear=2.5"};
+}
+
+/// dam_break_wet with depths hl | hr at n particles by the MLS scheme (with `extra` overrides):
+/// runs to the end, mass exact, the bore within two local spacings of its exact position and,
+/// where max_overshoot is given, the depth above the exact middle state by less than that
+/// fraction of the jump.
+inline void check_mls_wet_dam_break(Real hl, Real hr, std::size_t n,
+                                    std::vector<std::string> extra = {}, Real max_overshoot = NAN) {
     const exact::ShallowWaterRiemann rp({hl, 0}, {hr, 0}, 9.81, 1000);
-    auto r =
-        make_case<ShallowWaterSimulation>("dam_break_wet",
-                                          {count(n), "initial.left.depth=" + std::to_string(hl),
-                                           "initial.right.depth=" + std::to_string(hr)},
-                                          "mls");
+    extra.push_back(count(n));
+    extra.push_back("initial.left.depth=" + std::to_string(hl));
+    extra.push_back("initial.right.depth=" + std::to_string(hr));
+    auto r = make_case<ShallowWaterSimulation>("dam_break_wet", extra, "mls");
     const Real m0 = r.typed().solver().totals().mass;
     ASSERT_NO_THROW(advance(r, r.t_end)) << hl << "|" << hr << " N = " << n;
     const Solver &s = r.typed().solver();
     const auto b = measure_bore(rp, hr, r.t_end, s.x(), s.h());
     EXPECT_NEAR(s.totals().mass, m0, 1e-13 * m0);
     EXPECT_LT(b.offset(), 2.0) << hl << "|" << hr << " N = " << n;
-    std::printf("mls %g|%g N=%zu: depth L1 %.4e, bore %.2f (exact %.2f, %.2f spacings), "
-                "overshoot %.2e of the jump, %zu steps\n",
-                hl, hr, n, depth_l1(*r.sim), b.position, b.exact, b.offset(), b.overshoot,
-                s.steps());
+    if (!std::isnan(max_overshoot)) EXPECT_LT(b.overshoot, max_overshoot) << hl << "|" << hr;
+    std::printf("mls%s %g|%g N=%zu: depth L1 %.4e, bore %.2f (exact %.2f, %.2f spacings), "
+                "overshoot %.2e of the jump at x = %.1f, %zu steps\n",
+                extra.size() > 3 ? " (without overshoot)" : "", hl, hr, n, depth_l1(*r.sim),
+                b.position, b.exact, b.offset(), b.overshoot, b.overshoot_at, s.steps());
 }
 
 /// dam_break_dry at n particles by the MLS scheme: runs to the end, depths non-negative, the

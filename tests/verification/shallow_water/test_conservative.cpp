@@ -1,10 +1,12 @@
 // The conservative shallow-water scheme on the built-in cases against their exact solutions
 // (docs/methods/shallow_water.md): bores at the Rankine-Hugoniot position within one local
 // spacing and first-order L1 convergence (a conservative, monotone-limited scheme at a
-// discontinuity), the Ritter front within one spacing (u + 2 sqrt(g h) is exact at the front),
-// second order on the smooth simple wave, a lake at rest flat to round-off.
+// discontinuity) and no overshoot above 1 % of the jump, the Ritter front within one spacing (u + 2
+// sqrt(g h) is exact at the front), second order on the smooth simple wave, a lake at rest flat to
+// round-off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -77,9 +79,16 @@ TEST(ShallowWaterConservative, RitterFrontWithinOneSpacing) {
         l1.push_back(depth_l1(*r.sim));
         EXPECT_LT(std::abs(front - exact), spacing) << "N = " << n;
         for (Real h : s.depths()) EXPECT_GT(h, 0);
+        // Overshoot: the largest depth above Ritter's at the particles, as a fraction of the
+        // initial depth (the jump of a dry dam break).
+        const exact::ShallowWaterRiemann rp({1, 0}, {0, 0}, 9.81, 0);
+        Real over = -1;
+        for (std::size_t j = 0; j < s.size(); ++j)
+            over = std::max(over, s.depths()[j] - rp.sample(s.centres()[j], r.t_end).depth);
+        EXPECT_LT(over, 0.01) << "N = " << n;
         std::printf("dam_break_dry N=%zu: front %.5f (exact %.5f, %.3f spacings), depth L1 "
-                    "%.4e\n",
-                    n, front, exact, std::abs(front - exact) / spacing, l1.back());
+                    "%.4e, overshoot %.2e of the depth\n",
+                    n, front, exact, std::abs(front - exact) / spacing, l1.back(), over);
     }
     EXPECT_GE(std::log2(l1[0] / l1[1]), 0.9);
     std::printf("dam_break_dry: depth L1 order %.3f\n", std::log2(l1[0] / l1[1]));

@@ -60,6 +60,8 @@ struct Options {
     /// the jumps of u and eta left by limited linear reconstructions with the MLS slopes, times
     /// this factor (1: the full acoustic dissipation)
     Real riemann_dissipation = 0;
+    /// The dissipation's reconstruction also bounded by twice the outer neighbour difference.
+    bool riemann_tvd = false;
 
     Real max_gap = 0; ///< > 0: insert a particle into every gap wider than this
     Real min_gap = 0; ///< > 0: merge the two particles of every gap narrower than this
