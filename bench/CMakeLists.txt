@@ -25,5 +25,9 @@ particula_add_bench(bench_neighbours DEPENDS particula::neighbours OpenMP::OpenM
 particula_add_bench(bench_conservation_law DEPENDS particula::conservation_law particula::finite_volume particula::exact)
 particula_add_bench(bench_mls DEPENDS particula::mls)
 particula_add_bench(bench_shallow_water DEPENDS particula::shallow_water particula::exact)
+# sqrt without errno: the finite-volume reference's structure-of-arrays loops vectorise.
+if(TARGET bench_shallow_water)
+  target_compile_options(bench_shallow_water PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
+endif()
 particula_add_bench(bench_sph DEPENDS particula::sph_engine OpenMP::OpenMP_CXX)
 particula_add_bench(bench_machine DEPENDS OpenMP::OpenMP_CXX)

@@ -3,8 +3,9 @@
 // depth L1 error reached, so that cost and accuracy can be read together: both particle schemes
 // (shallow_water.scheme = mls, conservative) and, as the reference, a second-order Eulerian
 // finite-volume solver written here (HLL fluxes, Harten, Lax & van Leer 1983; MC-limited
-// MUSCL reconstruction of h and hu, van Leer 1977; SSP-RK2; reflecting walls; CFL 0.45).
-// One thread each.
+// MUSCL reconstruction of h and hu, van Leer 1977; SSP-RK2; reflecting walls; CFL 0.45), in two
+// codings of the same scheme: arrays of cell states with branches, and a structure of
+// arrays without branches that vectorises.  One thread each.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -111,6 +112,71 @@ struct FiniteVolume {
     }
 };
 
+/// The same scheme written for the vectoriser: structure of arrays with a mirrored ghost cell at
+/// each wall, branch-free MC slopes and HLL fluxes (both wave-speed cases computed, the flux
+/// selected), restrict pointers.  The same scheme as FiniteVolume (the update multiplies by
+/// dt/dx once).
+struct FiniteVolumeSoA {
+    static constexpr Real g = 9.81, cfl = 0.45;
+    std::size_t n;
+    Real dx;
+    // Cells at 1..n, ghosts at 0 and n + 1.
+    std::vector<Real> h, hu, h0, hu0, sh, shu, fh, fhu;
+
+    explicit FiniteVolumeSoA(std::size_t cells)
+        : n(cells), dx(2000.0 / Real(cells)), h(cells + 2), hu(cells + 2, 0), h0(cells + 2),
+          hu0(cells + 2), sh(cells + 2), shu(cells + 2), fh(cells + 1), fhu(cells + 1) {
+        for (std::size_t i = 0; i < n; ++i) h[i + 1] = (Real(i) + 0.5) * dx < 1000 ? 10.0 : 5.0;
+    }
+    static Real mc(Real a, Real b) {
+        const Real m = std::min(std::min(2 * std::abs(a), 2 * std::abs(b)), 0.5 * std::abs(a + b));
+        return a * b > 0 ? std::copysign(m, a) : Real(0);
+    }
+    static void slopes(std::size_t n, const Real *__restrict q, Real *__restrict s) {
+        for (std::size_t i = 1; i <= n; ++i) s[i] = 0.5 * mc(q[i] - q[i - 1], q[i + 1] - q[i]);
+    }
+    static void fluxes(std::size_t n, const Real *__restrict h, const Real *__restrict hu,
+                       const Real *__restrict sh, const Real *__restrict shu, Real *__restrict fh,
+                       Real *__restrict fhu) {
+        for (std::size_t f = 0; f <= n; ++f) {
+            const Real hl = h[f] + sh[f], ql = hu[f] + shu[f];
+            const Real hr = h[f + 1] - sh[f + 1], qr = hu[f + 1] - shu[f + 1];
+            const Real ul = ql / hl, ur = qr / hr;
+            const Real cl = std::sqrt(g * hl), cr = std::sqrt(g * hr);
+            const Real sl = std::min(ul - cl, ur - cr), sr = std::max(ul + cl, ur + cr);
+            const Real fl0 = ql, fl1 = ql * ul + 0.5 * g * hl * hl;
+            const Real fr0 = qr, fr1 = qr * ur + 0.5 * g * hr * hr;
+            const Real m0 = (sr * fl0 - sl * fr0 + sl * sr * (hr - hl)) / (sr - sl);
+            const Real m1 = (sr * fl1 - sl * fr1 + sl * sr * (qr - ql)) / (sr - sl);
+            fh[f] = sl >= 0 ? fl0 : (sr <= 0 ? fr0 : m0);
+            fhu[f] = sl >= 0 ? fl1 : (sr <= 0 ? fr1 : m1);
+        }
+    }
+    void rates() {
+        h[0] = h[1], hu[0] = -hu[1], h[n + 1] = h[n], hu[n + 1] = -hu[n];
+        slopes(n, h.data(), sh.data());
+        slopes(n, hu.data(), shu.data());
+        // The mirror's slopes: h even (its slope odd), hu odd (its slope even).
+        sh[0] = -sh[1], shu[0] = shu[1], sh[n + 1] = -sh[n], shu[n + 1] = shu[n];
+        fluxes(n, h.data(), hu.data(), sh.data(), shu.data(), fh.data(), fhu.data());
+    }
+    Real step(Real t_left) {
+        Real smax = 0;
+        for (std::size_t i = 1; i <= n; ++i)
+            smax = std::max(smax, std::abs(hu[i] / h[i]) + std::sqrt(g * h[i]));
+        const Real dt = std::min(cfl * dx / smax, t_left), r = dt / dx;
+        h0 = h, hu0 = hu;
+        rates();
+        for (std::size_t i = 1; i <= n; ++i) h[i] -= r * (fh[i] - fh[i - 1]);
+        for (std::size_t i = 1; i <= n; ++i) hu[i] -= r * (fhu[i] - fhu[i - 1]);
+        rates();
+        for (std::size_t i = 1; i <= n; ++i) h[i] = 0.5 * (h0[i] + h[i] - r * (fh[i] - fh[i - 1]));
+        for (std::size_t i = 1; i <= n; ++i)
+            hu[i] = 0.5 * (hu0[i] + hu[i] - r * (fhu[i] - fhu[i - 1]));
+        return dt;
+    }
+};
+
 } // namespace
 
 static void BM_DamBreakMls(benchmark::State &state) { dam_break_particles(state, "mls"); }
@@ -118,19 +184,20 @@ static void BM_DamBreakConservative(benchmark::State &state) {
     dam_break_particles(state, "conservative");
 }
 
-static void BM_DamBreakFiniteVolume(benchmark::State &state) {
+template <class Scheme>
+void dam_break_finite_volume(benchmark::State &state, Real (*depth)(const Scheme &, std::size_t)) {
     const auto n = std::size_t(state.range(0));
     const exact::ShallowWaterRiemann rp({10, 0}, {5, 0}, 9.81, 1000);
     Real l1 = 0;
     std::size_t steps = 0;
     for (auto _ : state) {
-        FiniteVolume fv(n);
+        Scheme fv(n);
         Real t = 0;
         steps = 0;
         while (t < 50) t += fv.step(50 - t), ++steps;
         ErrorNorms e("depth");
         for (std::size_t i = 0; i < n; ++i)
-            e.add(fv.q[i][0] - rp.sample((Real(i) + 0.5) * fv.dx, 50).depth, fv.dx);
+            e.add(depth(fv, i) - rp.sample((Real(i) + 0.5) * fv.dx, 50).depth, fv.dx);
         l1 = e.result().l1;
     }
     state.counters["steps"] = Real(steps);
@@ -140,10 +207,21 @@ static void BM_DamBreakFiniteVolume(benchmark::State &state) {
                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+static void BM_DamBreakFiniteVolume(benchmark::State &state) {
+    dam_break_finite_volume<FiniteVolume>(
+        state, [](const FiniteVolume &fv, std::size_t i) { return fv.q[i][0]; });
+}
+static void BM_DamBreakFiniteVolumeSoA(benchmark::State &state) {
+    dam_break_finite_volume<FiniteVolumeSoA>(
+        state, [](const FiniteVolumeSoA &fv, std::size_t i) { return fv.h[i + 1]; });
+}
+
 BENCHMARK(BM_DamBreakMls)
     ->Arg(100)
     ->Arg(200)
     ->Arg(400)
+    ->Arg(800)
+    ->Arg(1600)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK(BM_DamBreakConservative)
@@ -152,6 +230,11 @@ BENCHMARK(BM_DamBreakConservative)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.2);
 BENCHMARK(BM_DamBreakFiniteVolume)
+    ->RangeMultiplier(2)
+    ->Range(100, 6400)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.2);
+BENCHMARK(BM_DamBreakFiniteVolumeSoA)
     ->RangeMultiplier(2)
     ->Range(100, 6400)
     ->Unit(benchmark::kMillisecond)
