@@ -252,13 +252,21 @@ void ConservativeSolver::rates(const std::vector<Real> &X, const std::vector<Rea
     } else {
         for (std::size_t j = 0; j < n; ++j) out.du[j] = (p[j] - p[j + 1]) / m_V[j];
     }
-    Real dt = std::numeric_limits<Real>::infinity();
-    for (std::size_t j = 0; with_dt && j < n; ++j) {
+    const Real inf = std::numeric_limits<Real>::infinity();
+    Real dt = inf;
+    if (with_dt) {
         // A wave crosses the segment at c relative to the water, and the segment must not close.
-        const Real len = X[j + 1] - X[j];
-        const Real c = std::sqrt(g * std::max({m_h[j], m_hm[j], m_hp[j]}));
-        const Real speed = c + std::max(Real(0), out.dX[j] - out.dX[j + 1]);
-        if (speed > 0) dt = std::min(dt, m_opt.cfl * len / speed);
+        // Each particle's step first (a loop that vectorises), then their minimum.
+        m_dt.resize(n);
+        const Real *x = X.data(), *h = m_h.data(), *hm = m_hm.data(), *hp = m_hp.data();
+        const Real *dX = out.dX.data(), cfl = m_opt.cfl;
+        Real *cand = m_dt.data();
+        for (std::size_t j = 0; j < n; ++j) {
+            const Real c = std::sqrt(g * std::max(std::max(h[j], hm[j]), hp[j]));
+            const Real speed = c + std::max(Real(0), dX[j] - dX[j + 1]);
+            cand[j] = speed > 0 ? cfl * (x[j + 1] - x[j]) / speed : inf;
+        }
+        for (std::size_t j = 0; j < n; ++j) dt = std::min(dt, cand[j]);
     }
     out.max_dt = dt;
 }
@@ -345,6 +353,12 @@ void ConservativeSolver::remove_outflow() {
 }
 
 void ConservativeSolver::check(const std::vector<Real> &X, const std::vector<Real> &u) const {
+    // One pass without branches (it vectorises); the particle is looked for only when it fails.
+    const Real big = std::numeric_limits<Real>::max();
+    int ok = 1;
+    for (std::size_t j = 0; j < u.size(); ++j)
+        ok &= int(std::abs(u[j]) <= big) & int(std::abs(X[j]) <= big) & int(X[j + 1] > X[j]);
+    if (ok) return;
     for (std::size_t j = 0; j < u.size(); ++j) {
         if (!std::isfinite(u[j]) || !std::isfinite(X[j]))
             throw RunError(fmt::format("shallow water: particle {} has a non-finite state at "

@@ -137,7 +137,7 @@ private:
     // Work arrays of one evaluation: interface bed, cell depth and face states.
     std::vector<Real> m_bx, m_bc, m_h, m_hm, m_hp, m_um, m_up;
     std::vector<Real> m_E, m_U, m_C; // surface, velocity, centre with a ghost at each end
-    std::vector<Real> m_p, m_X1, m_u1;
+    std::vector<Real> m_p, m_X1, m_u1, m_dt;
     Rates m_r0, m_r1;
 };
 
