@@ -27,6 +27,41 @@ constexpr Real support = Kernel::support;
 // A thread gets at least this many particles (about a millisecond of pair work).
 constexpr std::size_t parallel_threshold = 1000;
 
+/// The matrix of a mirror particle: its source's, reflected (the off-diagonal entries change
+/// sign when exactly one axis is reflected).
+Mat2 reflected(Mat2 m, unsigned char flip) {
+    if (flip == 1 || flip == 2) {
+        m.xy = -m.xy;
+        m.yx = -m.yx;
+    }
+    return m;
+}
+
+Real minmod_2d(Real a, Real b) {
+    if (a * b <= 0) return 0;
+    return std::abs(a) < std::abs(b) ? a : b;
+}
+
+/// The inverse of the symmetric moment matrix M with its eigenvalues clamped to
+//// [1/correction_limit, correction_limit]: where the neighbourhood is full, M differs from the
+/// identity by the error of the lattice sums (1.2 % on a square lattice at eta = 1.6) and is
+/// inverted exactly; where it is one-sided (at a wet/dry front M's normal eigenvalue is about
+/// 1/2) the correction stays within 10 %.
+constexpr Real correction_limit = 1.1;
+
+Mat2 clamped_inverse(const Mat2 &M) {
+    const auto clamp = [](Real lambda) {
+        return 1 / std::clamp(lambda, 1 / correction_limit, correction_limit);
+    };
+    const Real mean = 0.5 * (M.xx + M.yy), half = 0.5 * (M.xx - M.yy);
+    const Real d = std::sqrt(half * half + M.xy * M.xy);
+    const Real k1 = clamp(mean + d), k2 = clamp(mean - d);
+    if (!(d > 1e-12 * std::abs(mean))) return {k1, 0, 0, k1};
+    // P1 = (M - lambda_2 I) / (2 d) projects on the first eigenvector, P2 = I - P1.
+    const Mat2 P1{(half + d) / (2 * d), M.xy / (2 * d), M.xy / (2 * d), (d - half) / (2 * d)};
+    return {k2 + (k1 - k2) * P1.xx, (k1 - k2) * P1.xy, (k1 - k2) * P1.yx, k2 + (k1 - k2) * P1.yy};
+}
+
 Box<2> make_box(const Options2D &o) {
     return Box<2>(o.lo, o.hi,
                   {o.boundary[0] == Boundary::periodic, o.boundary[1] == Boundary::periodic});
@@ -72,6 +107,7 @@ void ConservativeSolver2D::add_ghosts() {
     m_ev.assign(m_v.begin(), m_v.end());
     m_src.resize(n);
     for (std::size_t i = 0; i < n; ++i) m_src[i] = i;
+    m_flip.assign(n, 0);
     const Real reach = 1.5 * support * m_lmax;
     for (std::size_t i = 0; i < n; ++i) {
         // Per axis the mirror positions within reach of a wall (none, lo side, hi side).
@@ -95,6 +131,7 @@ void ConservativeSolver2D::add_ghosts() {
                 if (q > 0) w[1] = -w[1];
                 m_ev.push_back(w);
                 m_src.push_back(i);
+                m_flip.push_back(static_cast<unsigned char>((p > 0 ? 1 : 0) | (q > 0 ? 2 : 0)));
             }
     }
 }
@@ -161,16 +198,60 @@ void ConservativeSolver2D::smoothing_and_depth() {
     }
     if (error) std::rethrow_exception(error);
     m_lmax = *std::max_element(m_l.begin(), m_l.end());
+    m_L.resize(n);
+    m_Dv.resize(n);
 #pragma omp parallel for num_threads(threads) schedule(static)
-    for (std::ptrdiff_t ii = 0; ii < std::ptrdiff_t(n); ++ii) {
-        const auto i = std::size_t(ii);
-        const Real l = m_l[i];
-        Real h = 0;
-        m_cells.for_each_neighbour(m_x[i], support * l, [&](std::size_t j, const Vec2 &, Real d2) {
-            h += m_V[m_src[j]] * Kernel::w(std::sqrt(d2), l);
-        });
-        m_h[i] = h;
-    }
+    for (std::ptrdiff_t ii = 0; ii < std::ptrdiff_t(n); ++ii) depth_and_gradients(std::size_t(ii));
+}
+
+void ConservativeSolver2D::depth_and_gradients(std::size_t i) {
+    // The depth h_i = sum_j V_j W_ij; the moment matrix M = -sum_j a_j d d^T F_ij (d = x_j - x_i,
+    // grad_i W_ij = -F_ij d), whose inverse L corrects the kernel gradient so that
+    // sum_j a_j (f_j - f_i) L grad W_ij is exact for a linear f; and that gradient of the
+    // velocity, dv_a/dx_b.
+    const Real l = m_l[i];
+    Real h = 0;
+    Mat2 M, D;
+    m_cells.for_each_neighbour(m_x[i], support * l, [&](std::size_t j, const Vec2 &dx, Real d2) {
+        const std::size_t s = m_src[j];
+        const Real r = std::sqrt(d2);
+        h += m_V[s] * Kernel::w(r, l);
+        const Real F = m_a[s] * Kernel::grad_factor(r, l);
+        M.xx -= F * dx[0] * dx[0];
+        M.xy -= F * dx[0] * dx[1];
+        M.yy -= F * dx[1] * dx[1];
+        const Vec2 dv = m_ev[j] - m_v[i];
+        D.xx += F * dv[0] * dx[0];
+        D.xy += F * dv[0] * dx[1];
+        D.yx += F * dv[1] * dx[0];
+        D.yy += F * dv[1] * dx[1];
+    });
+    m_h[i] = h;
+    M.yx = M.xy;
+    const Mat2 L = m_opt.correct_gradients ? clamped_inverse(M) : Mat2{1, 0, 0, 1};
+    m_L[i] = L;
+    // D above is sum a (v_j - v_i) (grad_i W)^T = Dv M for a linear v: Dv = D L.
+    m_Dv[i] = {D.xx * L.xx + D.xy * L.yx, D.xx * L.xy + D.xy * L.yy, D.yx * L.xx + D.yy * L.yx,
+               D.yx * L.xy + D.yy * L.yy};
+}
+
+Real ConservativeSolver2D::riemann_viscosity(std::size_t i, std::size_t j, const Vec2 &dx,
+                                             Real r) const {
+    // The normal velocities of the two sides reconstructed linearly to the pair's midpoint, each
+    // slope limited by the pair's difference (minmod), and the acoustic Riemann solver's
+    // pressure on the jump left between them, C_i C_j [u] / (C_i + C_j) with C = h c; as a
+    // viscosity Pi = 2 p / (h_i h_j), the form the pressure term takes for a Riemann pressure
+    // (P_i/h_i^2 + P_j/h_j^2 -> 2 P*/(h_i h_j)).  Smooth flow leaves jumps of order r^2 |v''| r.
+    const std::size_t s = m_src[j];
+    const Vec2 e = (-1 / r) * dx;
+    const Real wi = dot(m_v[i], e), wj = dot(m_ev[j], e), delta = wj - wi;
+    const Mat2 Dj = reflected(m_Dv[s], m_flip[j]);
+    const Real si = r * dot(e, m_Dv[i] * e), sj = r * dot(e, Dj * e);
+    const Real jump = delta - 0.5 * (minmod_2d(si, delta) + minmod_2d(sj, delta));
+    if (jump >= 0) return 0;
+    const Real g = m_opt.gravity, hi = m_h[i], hj = m_h[s];
+    const Real Ci = hi * std::sqrt(g * hi), Cj = hj * std::sqrt(g * hj);
+    return -2 * Ci * Cj * jump / ((Ci + Cj) * hi * hj);
 }
 
 void ConservativeSolver2D::accelerations_now() {
@@ -185,6 +266,7 @@ void ConservativeSolver2D::accelerations_now() {
     for (std::ptrdiff_t ii = 0; ii < std::ptrdiff_t(n); ++ii) {
         const auto i = std::size_t(ii);
         const Real li = m_l[i], hi = m_h[i], ci = std::sqrt(g * hi), bi = m_b[i];
+        const Mat2 &Li = m_L[i];
         Vec2 inner{0, 0}, wall{0, 0}, bedf{0, 0};
         Real vsig = 2 * ci;
         m_cells.for_each_neighbour(
@@ -192,22 +274,28 @@ void ConservativeSolver2D::accelerations_now() {
                 if (j == i || d2 <= 0) return;
                 const std::size_t s = m_src[j];
                 const Real r = std::sqrt(d2), lj = m_l[s];
-                const Vec2 G = (Kernel::grad_factor(r, li) + Kernel::grad_factor(r, lj)) * dx;
+                const Vec2 G = Li * (Kernel::grad_factor(r, li) * dx) +
+                               reflected(m_L[s], m_flip[j]) * (Kernel::grad_factor(r, lj) * dx);
                 const Real hj = m_h[s], cj = std::sqrt(g * hj);
                 const Real vdx = dot(m_v[i] - m_ev[j], dx);
                 Real pair = 0.5 * g * m_V[s];
+                const Real bed_pair = 0.5 * g * m_a[s] * (m_b[s] - bi);
                 if (vdx < 0) {
-                    const Real lb = 0.5 * (li + lj);
-                    const Real mu = lb * vdx / (d2 + 0.01 * lb * lb);
-                    const Real cb = 0.5 * (ci + cj);
-                    pair += 0.5 * m_V[s] * (-m_opt.alpha * cb * mu + m_opt.beta * mu * mu) /
-                            (0.5 * (hi + hj));
+                    if (m_opt.dissipation == Dissipation2D::riemann) {
+                        pair += 0.5 * m_V[s] * riemann_viscosity(i, j, dx, r);
+                    } else {
+                        const Real lb = 0.5 * (li + lj);
+                        const Real mu = lb * vdx / (d2 + 0.01 * lb * lb);
+                        const Real cb = 0.5 * (ci + cj);
+                        pair += 0.5 * m_V[s] * (-m_opt.alpha * cb * mu + m_opt.beta * mu * mu) /
+                                (0.5 * (hi + hj));
+                    }
                     vsig = std::max(vsig, ci + cj - 3 * vdx / r);
                 } else {
                     vsig = std::max(vsig, ci + cj);
                 }
                 (j < n ? inner : wall) -= pair * G;
-                bedf -= (0.5 * g * m_a[s] * (m_b[s] - bi)) * G;
+                bedf -= bed_pair * G;
             });
         m_acc[i] = inner + wall + bedf;
         m_fwall[i] = m_V[i] * wall;

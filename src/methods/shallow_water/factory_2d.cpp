@@ -141,6 +141,8 @@ Options2D read_options(io::Config &cfg, io::KeyReader &r, const Plane &p) {
     o.cfl = r.real("time.cfl");
     if (r.has("time.dt")) o.dt = r.real("time.dt");
     o.eta = r.real("conservative.eta");
+    o.correct_gradients = r.boolean("conservative.gradient_correction");
+    o.dissipation = r.choice("conservative.dissipation", dissipation_2d_names());
     o.alpha = r.real("conservative.alpha");
     o.beta = r.real("conservative.beta");
     o.spacing = (p.hi - p.lo) / Real(p.count);

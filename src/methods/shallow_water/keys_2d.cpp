@@ -7,6 +7,13 @@
 
 namespace particula::shallow_water {
 
+const io::EnumNames<Dissipation2D> &dissipation_2d_names() {
+    static const io::EnumNames<Dissipation2D> names{
+        {Dissipation2D::riemann, "riemann"},
+        {Dissipation2D::artificial_viscosity, "artificial_viscosity"}};
+    return names;
+}
+
 const std::vector<std::string> &dam_names() {
     static const std::vector<std::string> names{"line", "circle"};
     return names;
@@ -85,12 +92,22 @@ std::vector<Key> keys_2d() {
         Key::real("conservative.eta", d.eta, Bounds::between(1, 3))
             .doc("smoothing length over the square root of the particle's area")
             .used_when("shallow_water.scheme", {"conservative"}),
+        Key::boolean("conservative.gradient_correction", d.correct_gradients)
+            .doc("kernel gradients corrected to be exact for linear fields (Bonet & Lok 1999)")
+            .used_when("shallow_water.scheme", {"conservative"}),
+        Key::choice("conservative.dissipation", dissipation_2d_names(), d.dissipation)
+            .doc("between approaching particles: riemann (the acoustic Riemann solver on "
+                 "limited reconstructions to the pair's midpoint) or artificial_viscosity "
+                 "(Monaghan 1992)")
+            .used_when("shallow_water.scheme", {"conservative"}),
         Key::real("conservative.alpha", d.alpha, Bounds::between(0, 10))
             .doc("linear artificial viscosity (Monaghan 1992)")
-            .used_when("shallow_water.scheme", {"conservative"}),
+            .used_when("shallow_water.scheme", {"conservative"})
+            .used_when("conservative.dissipation", {"artificial_viscosity"}),
         Key::real("conservative.beta", d.beta, Bounds::between(0, 10))
             .doc("quadratic artificial viscosity")
-            .used_when("shallow_water.scheme", {"conservative"}),
+            .used_when("shallow_water.scheme", {"conservative"})
+            .used_when("conservative.dissipation", {"artificial_viscosity"}),
     };
     for (auto &k : keys) k = plane(std::move(k));
     return keys;

@@ -48,6 +48,16 @@ namespace particula::shallow_water {
 
 using Vec2 = Vec<2>;
 
+/// The dissipation between approaching particles: the acoustic Riemann solver on limited
+/// reconstructions of the two sides (the default), or the artificial viscosity of Monaghan (1992).
+enum class Dissipation2D { riemann, artificial_viscosity };
+
+/// A 2x2 matrix (row major): a gradient-correction matrix or a velocity gradient dv_a/dx_b.
+struct Mat2 {
+    Real xx = 0, xy = 0, yx = 0, yy = 0;
+    Vec2 operator*(const Vec2 &v) const { return {xx * v[0] + xy * v[1], yx * v[0] + yy * v[1]}; }
+};
+
 struct Options2D {
     Real gravity = 9.81;
     Vec2 lo{0, 0}, hi{1, 1};
@@ -58,6 +68,9 @@ struct Options2D {
     Real dt = 0;      ///< > 0: a fixed step
     Real alpha = 0.5; ///< linear artificial viscosity (Monaghan 1992)
     Real beta = 1;    ///< quadratic artificial viscosity
+    Dissipation2D dissipation = Dissipation2D::riemann;
+    /// Kernel gradients corrected so that they are exact for linear fields (Bonet & Lok 1999).
+    bool correct_gradients = true;
     Real spacing = 0; ///< the initial lattice spacing (> 0); l is capped at 4 eta spacing
 };
 
@@ -119,6 +132,8 @@ private:
     void add_ghosts();
     void smoothing_and_depth();
     Real solve_smoothing(std::size_t i, std::vector<Real> &r2) const;
+    void depth_and_gradients(std::size_t i);
+    Real riemann_viscosity(std::size_t i, std::size_t j, const Vec2 &dx, Real r) const;
     void accelerations_now();
     void wrap_and_reflect();
     void check() const;
@@ -151,6 +166,10 @@ private:
     // the real particle it mirrors (src).
     std::vector<Vec2> m_ex, m_ev;
     std::vector<std::size_t> m_src;
+    std::vector<unsigned char> m_flip; // per mirror: bit 0 x reflected, bit 1 y reflected
+    // Per real particle: the gradient-correction matrix and the velocity gradient (a mirror
+    // takes its source's, reflected).
+    std::vector<Mat2> m_L, m_Dv;
     std::vector<Vec2> m_fwall, m_fbed; // per particle: the parts of its force from walls, bed
     neighbours::CellList<2> m_cells;
 };

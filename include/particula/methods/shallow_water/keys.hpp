@@ -13,6 +13,8 @@ const io::KeyTable &keys();
 std::vector<io::Key> keys_2d();
 /// conservative.dam (2D dam breaks): "line", "circle".
 const std::vector<std::string> &dam_names();
+/// conservative.dissipation (2D): "riemann", "artificial_viscosity".
+const io::EnumNames<Dissipation2D> &dissipation_2d_names();
 const io::EnumNames<Boundary> &boundary_names();
 const io::EnumNames<NeighbourMode> &neighbour_names();
 /// shallow_water.scheme: "mls", "conservative".
