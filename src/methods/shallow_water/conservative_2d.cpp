@@ -27,10 +27,11 @@ constexpr Real support = Kernel::support;
 // A thread gets at least this many particles (about a millisecond of pair work).
 constexpr std::size_t parallel_threshold = 1000;
 
-/// The matrix of a mirror particle: its source's, reflected (the off-diagonal entries change
-/// sign when exactly one axis is reflected).
+/// The matrix of a mirror particle (a correction matrix or a velocity gradient, the velocity
+/// reflected with the position): its source's, R M R (the off-diagonal entries change sign
+/// when exactly one axis is reflected; bits 0 and 1 of flip).
 Mat2 reflected(Mat2 m, unsigned char flip) {
-    if (flip == 1 || flip == 2) {
+    if ((flip & 3) == 1 || (flip & 3) == 2) {
         m.xy = -m.xy;
         m.yx = -m.yx;
     }
@@ -78,9 +79,6 @@ ConservativeSolver2D::ConservativeSolver2D(Options2D options, std::vector<Vec2> 
     if (n < 4) throw InputError("the 2D shallow-water scheme needs at least 4 wet particles");
     if (h0.size() != n || m_v.size() != n)
         throw InputError("positions, depths and velocities must have the same length");
-    for (int a = 0; a < 2; ++a)
-        if (m_opt.boundary[std::size_t(a)] == Boundary::open)
-            throw InputError("2D shallow water: domain.boundary must be wall or periodic");
     if (!(m_opt.spacing > 0)) throw InputError("2D shallow water: the spacing must be positive");
     for (std::size_t i = 0; i < n; ++i)
         if (!(h0[i] > 0) || !std::isfinite(h0[i]))
@@ -93,9 +91,16 @@ ConservativeSolver2D::ConservativeSolver2D(Options2D options, std::vector<Vec2> 
     m_id.resize(n);
     for (std::size_t i = 0; i < n; ++i) m_id[i] = ParticleId(i + 1);
     m_b.resize(n);
+    m_buffer.resize(n);
+    for (std::size_t i = 0; i < n; ++i) m_buffer[i] = inside(i) ? 0 : 1;
     wrap_and_reflect();
     smoothing_and_depth();
-    for (std::size_t i = 0; i < n; ++i) m_V[i] = m_a[i] * h0[i];
+    // The buffers beyond open sides continue the lattice: their particles take the area of a
+    // full neighbourhood (the smallest inside; the outer columns of a buffer miss neighbours).
+    Real a_full = std::numeric_limits<Real>::infinity();
+    for (std::size_t i = 0; i < n; ++i)
+        if (inside(i)) a_full = std::min(a_full, m_a[i]);
+    for (std::size_t i = 0; i < n; ++i) m_V[i] = (inside(i) ? m_a[i] : a_full) * h0[i];
     smoothing_and_depth();
     accelerations_now();
     check();
@@ -160,10 +165,11 @@ Real ConservativeSolver2D::solve_smoothing(std::size_t i, std::vector<Real> &r2)
             lo = l;
         else
             hi = l;
-        if (l >= m_lcap && g < 0) return m_lcap;
+        const Real cap = inside(i) ? m_lcap : m_opt.eta * m_opt.spacing;
+        if (l >= cap && g < 0) return cap;
         Real next = ds > 0 ? l - g / ds : 1.5 * l;
         if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : 1.5 * l;
-        next = std::min(next, m_lcap);
+        next = std::min(next, cap);
         const bool done = std::abs(next - l) <= 1e-14 * l;
         l = next;
         if (done) return l;
@@ -261,6 +267,8 @@ void ConservativeSolver2D::accelerations_now() {
     m_fwall.assign(n, {0, 0});
     m_fbed.assign(n, {0, 0});
     m_vsig.assign(n, 0);
+    m_buffer.resize(n);
+    for (std::size_t i = 0; i < n; ++i) m_buffer[i] = inside(i) ? 0 : 1;
     const int threads = loop_threads(n, parallel_threshold);
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (std::ptrdiff_t ii = 0; ii < std::ptrdiff_t(n); ++ii) {
@@ -269,6 +277,7 @@ void ConservativeSolver2D::accelerations_now() {
         const Mat2 &Li = m_L[i];
         Vec2 inner{0, 0}, wall{0, 0}, bedf{0, 0};
         Real vsig = 2 * ci;
+        const bool in_buffer = !inside(i);
         m_cells.for_each_neighbour(
             m_x[i], support * m_lmax, [&](std::size_t j, const Vec2 &dx, Real d2) {
                 if (j == i || d2 <= 0) return;
@@ -294,9 +303,12 @@ void ConservativeSolver2D::accelerations_now() {
                 } else {
                     vsig = std::max(vsig, ci + cj);
                 }
-                (j < n ? inner : wall) -= pair * G;
+                (j < n && !m_buffer[s] ? inner : wall) -= pair * G;
                 bedf -= bed_pair * G;
             });
+        // A buffer particle beyond an open side feels no force (its velocity is set in
+        // extrapolate_buffers); it pushes on the water inside as the water beyond would.
+        if (in_buffer) inner = wall = bedf = {0, 0};
         m_acc[i] = inner + wall + bedf;
         m_fwall[i] = m_V[i] * wall;
         m_fbed[i] = m_V[i] * bedf;
@@ -310,7 +322,106 @@ void ConservativeSolver2D::accelerations_now() {
     }
 }
 
+bool ConservativeSolver2D::inside(std::size_t i) const {
+    for (int a = 0; a < 2; ++a)
+        if (m_opt.boundary[std::size_t(a)] == Boundary::open &&
+            !(m_x[i][a] >= m_opt.lo[a] && m_x[i][a] <= m_opt.hi[a]))
+            return false;
+    return true;
+}
+
+void ConservativeSolver2D::remove_outflow() {
+    // The water that crossed an open side since the last step, out (+) or in (-): what
+    // totals() counts changes by exactly that.
+    for (std::size_t i = 0; i < std::min(m_buffer.size(), m_x.size()); ++i) {
+        const bool in = inside(i);
+        if (in == !m_buffer[i]) continue;
+        const Real sign = in ? -1 : 1;
+        m_outflow_volume += sign * m_V[i];
+        m_outflow_momentum += (sign * m_V[i]) * m_v[i];
+    }
+    // Particles beyond the far edge of an open side's buffer are dropped.
+    const Real w = m_opt.buffer;
+    const auto outside = [this, w](std::size_t i) {
+        for (int a = 0; a < 2; ++a)
+            if (m_opt.boundary[std::size_t(a)] == Boundary::open &&
+                !(m_x[i][a] >= m_opt.lo[a] - w && m_x[i][a] <= m_opt.hi[a] + w))
+                return true;
+        return false;
+    };
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < m_x.size(); ++i) {
+        if (outside(i)) continue;
+        if (k != i) {
+            m_x[k] = m_x[i], m_v[k] = m_v[i], m_acc[k] = m_acc[i], m_id[k] = m_id[i];
+            m_buffer[k] = m_buffer[i];
+            for (const auto &col : scalar_columns(*this)) (*col.second)[k] = (*col.second)[i];
+        }
+        ++k;
+    }
+    if (k == m_x.size()) return;
+    m_x.resize(k), m_v.resize(k), m_acc.resize(k), m_id.resize(k), m_buffer.resize(k);
+    for (const auto &col : scalar_columns(*this)) col.second->resize(k);
+}
+
+void ConservativeSolver2D::extrapolate_buffers() {
+    // Zero normal gradients across an open side: a buffer particle takes the velocity and the
+    // depth (its volume: depth times its area) of the water at its mirror image inside, the
+    // Shepard means of the inside particles around it.
+    const std::size_t n = m_x.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!m_buffer[i]) continue;
+        Vec2 p = m_x[i];
+        for (int a = 0; a < 2; ++a) {
+            if (m_opt.boundary[std::size_t(a)] != Boundary::open) continue;
+            if (p[a] < m_opt.lo[a]) p[a] = 2 * m_opt.lo[a] - p[a];
+            if (p[a] > m_opt.hi[a]) p[a] = 2 * m_opt.hi[a] - p[a];
+        }
+        const Real l = m_l[i];
+        Real w = 0, h = 0;
+        Vec2 v{0, 0};
+        m_cells.for_each_neighbour(p, support * l, [&](std::size_t j, const Vec2 &, Real d2) {
+            const std::size_t s = m_src[j];
+            if (m_buffer[s]) return;
+            const Real k = m_a[s] * Kernel::w(std::sqrt(d2), l);
+            w += k;
+            h += k * m_h[s];
+            v += k * (j < n ? m_v[j] : m_ev[j]);
+        });
+        if (!(w > 0)) continue;
+        m_v[i] = (1 / w) * v;
+        m_V[i] = m_a[i] * h / w;
+    }
+}
+
+void ConservativeSolver2D::feed_inflow() {
+    // A buffer particle that has crossed into the water leaves a copy of itself one buffer
+    // width behind it, so that a buffer whose particles move inwards (an inflow) stays filled.
+    const std::size_t n = m_x.size();
+    ParticleId next = 0;
+    for (std::size_t i = 0; i < n; ++i) next = std::max(next, m_id[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!m_buffer[i] || !inside(i)) continue;
+        Vec2 x = m_x[i];
+        for (int a = 0; a < 2; ++a) {
+            if (m_opt.boundary[std::size_t(a)] != Boundary::open) continue;
+            const bool near_lo = x[a] - m_opt.lo[a] < m_opt.hi[a] - x[a];
+            if (near_lo && m_v[i][a] > 0) x[a] -= m_opt.buffer;
+            if (!near_lo && m_v[i][a] < 0) x[a] += m_opt.buffer;
+        }
+        if (x == m_x[i]) continue;
+        m_x.push_back(x);
+        m_v.push_back(m_v[i]);
+        m_acc.push_back({0, 0});
+        m_id.push_back(++next);
+        for (const auto &col : scalar_columns(*this)) col.second->push_back((*col.second)[i]);
+        m_buffer.push_back(1);
+    }
+}
+
 void ConservativeSolver2D::wrap_and_reflect() {
+    feed_inflow();
+    remove_outflow();
     for (std::size_t i = 0; i < m_x.size(); ++i) {
         for (int a = 0; a < 2; ++a) {
             if (m_opt.boundary[std::size_t(a)] != Boundary::wall) continue;
@@ -329,6 +440,7 @@ void ConservativeSolver2D::wrap_and_reflect() {
 
 Real ConservativeSolver2D::step(Real t_stop) {
     const std::size_t n = m_x.size();
+    const bool open = m_opt.boundary[0] == Boundary::open || m_opt.boundary[1] == Boundary::open;
     Real dt = m_opt.dt;
     if (!(dt > 0)) {
         dt = std::numeric_limits<Real>::infinity();
@@ -345,9 +457,10 @@ Real ConservativeSolver2D::step(Real t_stop) {
     wrap_and_reflect();
     smoothing_and_depth();
     accelerations_now();
-    for (std::size_t i = 0; i < n; ++i) m_v[i] += half * m_acc[i];
+    for (std::size_t i = 0; i < m_x.size(); ++i) m_v[i] += half * m_acc[i];
     m_wall_impulse += half * m_wall_force;
     m_bed_impulse += half * m_bed_force;
+    if (open) extrapolate_buffers();
     m_t = last ? t_stop : m_t + dt;
     ++m_steps;
     check();
@@ -380,6 +493,7 @@ Totals2D ConservativeSolver2D::totals() const {
     Totals2D t;
     const Real g = m_opt.gravity;
     for (std::size_t i = 0; i < m_x.size(); ++i) {
+        if (!inside(i)) continue;
         t.mass += m_V[i];
         t.momentum += m_V[i] * m_v[i];
         t.energy += m_V[i] * (0.5 * norm2(m_v[i]) + 0.5 * g * m_h[i] + g * m_b[i]);

@@ -134,10 +134,6 @@ Options2D read_options(io::Config &cfg, io::KeyReader &r, const Plane &p) {
     if (!(o.hi[1] > o.lo[1]))
         cfg.fail("domain.yhi", fmt::format("must exceed domain.ylo = {}", o.lo[1]));
     o.boundary = {p.boundary, r.choice("domain.boundary_y", boundary_names())};
-    if (o.boundary[0] == Boundary::open)
-        cfg.fail("domain.boundary", "2D runs have walls or periodic sides (open: 1D only)");
-    if (o.boundary[1] == Boundary::open)
-        cfg.fail("domain.boundary_y", "2D runs have walls or periodic sides (open: 1D only)");
     o.cfl = r.real("time.cfl");
     if (r.has("time.dt")) o.dt = r.real("time.dt");
     o.eta = r.real("conservative.eta");
@@ -155,7 +151,7 @@ std::unique_ptr<Simulation> make_shallow_water_2d(io::Config &cfg, io::KeyReader
                                                   const Plane &p) {
     if (p.kind == "simple_wave")
         cfg.fail("initial.kind", "simple_wave is a 1D case (domain.dimension = 1)");
-    const Options2D o = read_options(cfg, r, p);
+    Options2D o = read_options(cfg, r, p);
     Data2D d;
     if (p.kind == "dam_break")
         read_dam_break_2d(cfg, r, o, d);
@@ -171,8 +167,14 @@ std::unique_ptr<Simulation> make_shallow_water_2d(io::Config &cfg, io::KeyReader
     std::vector<Vec2> x, v;
     std::vector<Real> h;
     const char *key = p.kind == "expression" ? "initial.depth" : "initial.surface";
-    for (std::size_t j = 0; j < ny; ++j)
-        for (std::size_t i = 0; i < nx; ++i) {
+    // Beyond an open side a buffer of lattice columns with the initial data, wide enough that
+    // the columns within a kernel's reach of the side have full neighbourhoods themselves.
+    const auto nb = std::ptrdiff_t(std::ceil(4 * o.eta)) + 1;
+    const std::ptrdiff_t bx = o.boundary[0] == Boundary::open ? nb : 0;
+    const std::ptrdiff_t by = o.boundary[1] == Boundary::open ? nb : 0;
+    o.buffer = Real(nb) * std::max(dx, dy);
+    for (std::ptrdiff_t j = -by; j < std::ptrdiff_t(ny) + by; ++j)
+        for (std::ptrdiff_t i = -bx; i < std::ptrdiff_t(nx) + bx; ++i) {
             const Real px = o.lo[0] + (Real(i) + 0.5) * dx, py = o.lo[1] + (Real(j) + 0.5) * dy;
             if (d.bed && !std::isfinite(d.bed(px, py)))
                 cfg.fail("bathymetry",

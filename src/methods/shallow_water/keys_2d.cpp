@@ -57,7 +57,8 @@ std::vector<Key> keys_2d() {
             .default_by([](const KeyValues &v)
                             -> std::optional<KeyValue> { return v.string("domain.boundary"); },
                         "domain.boundary")
-            .doc("the sides y = ylo, yhi: wall or periodic (domain.boundary: the sides in x)"),
+            .doc("the sides y = ylo, yhi: wall, periodic or open (domain.boundary: the sides in "
+                 "x)"),
         Key::expression("bathymetry", {"x", "y"}, "0")
             .doc("bed b(x, y)")
             .used_when("initial.kind", {"expression", "lake_at_rest"}),

@@ -46,6 +46,7 @@ std::vector<FieldError> ConservativeSimulation2D::errors() const {
     const ConservativeSolver2D &s = m_solver;
     ErrorNorms eh("depth"), eu("u"), ev("v");
     for (std::size_t i = 0; i < s.size(); ++i) {
+        if (!s.inside(i)) continue;
         const Vec2 &x = s.x()[i];
         const auto e = m_exact.sample(x[0], x[1], s.time());
         eh.add(s.depths()[i] - e.depth, s.areas()[i]);

@@ -84,6 +84,8 @@ void ConservativeSolver2D::save_state(io::StateWriter &w) const {
     w.value("sw2.lmax", m_lmax);
     w.value("sw2.vectors",
             std::array<Vec2, 4>{m_wall_impulse, m_bed_impulse, m_wall_force, m_bed_force});
+    w.value("sw2.outflow",
+            std::array<Real, 3>{m_outflow_volume, m_outflow_momentum[0], m_outflow_momentum[1]});
 }
 
 void ConservativeSolver2D::load_state(io::StateReader &r) {
@@ -101,6 +103,9 @@ void ConservativeSolver2D::load_state(io::StateReader &r) {
     m_bed_impulse = vectors[1];
     m_wall_force = vectors[2];
     m_bed_force = vectors[3];
+    const auto outflow = r.value<std::array<Real, 3>>("sw2.outflow");
+    m_outflow_volume = outflow[0];
+    m_outflow_momentum = {outflow[1], outflow[2]};
 }
 
 } // namespace particula::shallow_water

@@ -193,14 +193,12 @@ TEST(ShallowWater2D, DepthsStayPositiveAtAFrontAndTheMassIsExact) {
     EXPECT_GT(front, front0 + 0.05); // the front moved into the dry half
 }
 
-TEST(ShallowWater2D, RefusesOpenSidesAndDryParticles) {
+TEST(ShallowWater2D, RefusesDryParticles) {
     auto l = lattice(
         8, [](Real, Real) { return 1.0; },
         [](Real, Real) {
             return Vec2{0, 0};
         });
-    EXPECT_THROW(ConservativeSolver2D(options(8, Boundary::open, Boundary::wall), l.x, l.h, l.v),
-                 InputError);
     l.h[3] = 0;
     EXPECT_THROW(ConservativeSolver2D(options(8, Boundary::wall, Boundary::wall), l.x, l.h, l.v),
                  InputError);

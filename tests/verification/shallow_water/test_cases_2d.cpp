@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "case_run.hpp"
+#include "particula/exact/shallow_water.hpp"
+#include "particula/methods/shallow_water/conservative_simulation.hpp"
 #include "particula/methods/shallow_water/simulation.hpp"
 #include "particula/methods/shallow_water/simulation_2d.hpp"
 
@@ -56,6 +58,14 @@ TEST(ShallowWater2DCases, LineDamBreakIsTheStokerSolutionInEveryCrossSection) {
     checks::advance(m, m.t_end);
     const Real mls = depth_l1(*m.sim);
     EXPECT_LT(per_width, mls);
+    // The 1D conservative scheme at the same spacing: the goal is its error; measured 1.91
+    // times it at this spacing (the kernel's smoothing of the exact profile alone is 0.83
+    // times it, docs/methods/shallow_water.md).
+    auto c = checks::make_case<ConservativeSimulation>("dam_break_wet", {count(n)}, "conservative");
+    checks::advance(c, c.t_end);
+    const Real ratio = per_width / depth_l1(*c.sim);
+    RecordProperty("ratio_to_1d_conservative", std::to_string(ratio));
+    EXPECT_LT(ratio, 2.0);
     // The flow stays one-dimensional: every cross-section is the same, the y velocities are
     // round-off.
     Real ymom = 0, xmom = 0;
@@ -79,4 +89,65 @@ TEST(ShallowWater2DCases, LakeAtRestStaysAtRest) {
     for (const auto &w : s.v()) v = std::max(v, norm(w));
     EXPECT_LT(v, 1e-12);
     EXPECT_GT(s.steps(), 50u);
+}
+
+namespace {
+
+/// The channel dam break cut at x = 1300 m, its sides in x open: the bore leaves through the
+/// right side between t = 32 s and t = 50 s.
+Run2D open_channel(std::size_t n, std::vector<std::string> more = {}) {
+    more.insert(more.end(),
+                {count(n), "domain.hi=1300", "domain.boundary=open", "domain.boundary_y=wall"});
+    return run_2d("dam_break_2d_channel", more);
+}
+
+/// Depth L1 per unit width of the particles inside x < x_max against the Stoker solution.
+Real depth_l1_left_of(const ConservativeSolver2D &s, Real x_max) {
+    const exact::ShallowWaterRiemann rp({10, 0}, {5, 0}, s.options().gravity, 1000);
+    Real e = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+        if (s.inside(i) && s.x()[i][0] < x_max)
+            e += std::abs(s.depths()[i] - rp.sample(s.x()[i][0], s.time()).depth) * s.areas()[i];
+    return e / 50;
+}
+
+} // namespace
+
+TEST(ShallowWater2DCases, AUniformStreamThroughOpenSidesStaysUniform) {
+    // 5 m deep at 2 m/s through the channel cut at 1300 m: in 100 s, 200 m of water leave at
+    // the right and as much comes in from the left buffer.
+    auto r = checks::make_case<ConservativeSimulation2D>(
+        "dam_break_2d_channel",
+        {count(65), "domain.hi=1300", "domain.boundary=open", "domain.boundary_y=wall",
+         "initial.left.depth=5", "initial.left.velocity=2", "initial.right.velocity=2"},
+        "conservative");
+    const Real mass0 = r.sim->totals()[0].second;
+    checks::advance(r, 100);
+    const auto &s = r.typed().solver();
+    Real dv = 0, dh = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (!s.inside(i)) continue;
+        dv = std::max(dv, norm(s.v()[i] - Vec2{2, 0}));
+        dh = std::max(dh, std::abs(s.depths()[i] - 5));
+    }
+    EXPECT_LT(dv, 1e-8);
+    EXPECT_LT(dh, 1e-8);
+    // The water inside and the net outflow add up to the initial water; the outflow itself is
+    // zero as much came in as went out, of the same volumes.
+    EXPECT_NEAR(r.sim->totals()[0].second + s.outflow_volume(), mass0, 1e-12 * mass0);
+    EXPECT_GT(s.outflow_momentum()[0], -1e-9 * mass0);
+}
+
+TEST(ShallowWater2DCases, TheBoreLeavesThroughAnOpenSide) {
+    // The same spacing (10 m) in the long walled channel, where the bore is still inside at
+    // t = 50 s, and in the channel cut at 1300 m with open sides: left of 1300 m the two should
+    // agree.  A wall at 1300 m reflects the bore (error 9.7 times the long channel's).
+    const Run2D open = open_channel(130);
+    const Run2D closed = run_2d("dam_break_2d_channel", {count(200)});
+    const Real e_open = depth_l1_left_of(open.typed().solver(), 1300);
+    const Real e_closed = depth_l1_left_of(closed.typed().solver(), 1300);
+    RecordProperty("depth_l1", std::to_string(e_open) + " " + std::to_string(e_closed));
+    EXPECT_LT(e_open, 2.5 * e_closed) << e_open << " " << e_closed;
+    const auto &s = open.typed().solver();
+    EXPECT_GT(s.outflow_volume(), 0);
 }

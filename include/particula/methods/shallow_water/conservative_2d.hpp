@@ -61,7 +61,9 @@ struct Mat2 {
 struct Options2D {
     Real gravity = 9.81;
     Vec2 lo{0, 0}, hi{1, 1};
-    /// Per axis: wall (mirror particles) or periodic.
+    /// Per axis: wall (mirror particles, normal velocity reversed), periodic, or open (an
+    /// outflow buffer: the particles beyond the side coast with their velocity, pushing on the
+    /// water inside, and leave at the buffer's far edge).
     std::array<Boundary, 2> boundary{Boundary::wall, Boundary::wall};
     Real eta = 1.6;   ///< smoothing length over sqrt(area), l = eta sqrt(a)
     Real cfl = 0.3;   ///< dt = cfl min l / v_sig
@@ -72,6 +74,7 @@ struct Options2D {
     /// Kernel gradients corrected so that they are exact for linear fields (Bonet & Lok 1999).
     bool correct_gradients = true;
     Real spacing = 0; ///< the initial lattice spacing (> 0); l is capped at 4 eta spacing
+    Real buffer = 0;  ///< width of the buffer beyond an open side
 };
 
 /// mass = sum V_i, momentum = sum V_i v_i, energy = sum V_i (|v|^2/2 + g h/2 + g b).
@@ -115,9 +118,16 @@ public:
     /// one (the part of a kernel beyond a wall is the part of its mirror inside).  The particles'
     /// depths() are the gather form, with each particle's own l_i in every term.
     Real scatter_depth(const Vec2 &p) const;
-    /// Momentum given to the water by the walls and by the bed since t = 0.
+    /// Momentum given to the water by the walls (and the mirrors of open sides) and by the bed
+    /// since t = 0.
     const Vec2 &wall_impulse() const { return m_wall_impulse; }
     const Vec2 &bed_impulse() const { return m_bed_impulse; }
+    /// Whether particle i is inside the domain (not in the buffer beyond an open side); totals()
+    /// and the errors count those inside.
+    bool inside(std::size_t i) const;
+    /// Volume and momentum of the particles that left the buffers of open sides since t = 0.
+    Real outflow_volume() const { return m_outflow_volume; }
+    const Vec2 &outflow_momentum() const { return m_outflow_momentum; }
     /// The accelerations at the current state (for tests), and the wall and bed forces.
     const std::vector<Vec2> &accelerations() const { return m_acc; }
     const Vec2 &wall_force() const { return m_wall_force; }
@@ -135,6 +145,9 @@ private:
     void depth_and_gradients(std::size_t i);
     Real riemann_viscosity(std::size_t i, std::size_t j, const Vec2 &dx, Real r) const;
     void accelerations_now();
+    void extrapolate_buffers();
+    void feed_inflow();
+    void remove_outflow();
     void wrap_and_reflect();
     void check() const;
 
@@ -161,12 +174,15 @@ private:
     Real m_lmax = 0, m_lcap = 0;
     Vec2 m_wall_impulse{0, 0}, m_bed_impulse{0, 0};
     Vec2 m_wall_force{0, 0}, m_bed_force{0, 0};
+    Real m_outflow_volume = 0;
+    Vec2 m_outflow_momentum{0, 0};
 
     // Real particles and mirror particles (appended): positions, velocities, and for a mirror
     // the real particle it mirrors (src).
     std::vector<Vec2> m_ex, m_ev;
     std::vector<std::size_t> m_src;
-    std::vector<unsigned char> m_flip; // per mirror: bit 0 x reflected, bit 1 y reflected
+    std::vector<unsigned char> m_flip;   // per mirror: bit 0 x reflected, bit 1 y reflected
+    std::vector<unsigned char> m_buffer; // per particle: 1 in the buffer beyond an open side
     // Per real particle: the gradient-correction matrix and the velocity gradient (a mirror
     // takes its source's, reflected).
     std::vector<Mat2> m_L, m_Dv;
