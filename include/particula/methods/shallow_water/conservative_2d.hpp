@@ -13,14 +13,18 @@
 // safeguarded Newton), so that l_i = eta sqrt(a_i) with a_i = 1/n_i the particle's area.  The
 // momentum equation is written with pair forces,
 //
-//     V_i v_i' = -(g/2) sum_j V_i [V_j + a_j (b_j - b_i)] (grad W(l_i) + grad W(l_j))
-//                - sum_j V_i V_j Pi_ij (grad W(l_i) + grad W(l_j))/2,
+//     V_i v_i' = -(g/2) sum_j V_i [V_j + a_j (b_j - b_i)] (G_i + G_j)
+//                - sum_j V_i V_j Pi_ij (G_i + G_j)/2,     G_i = L_i grad W(x_i - x_j, l_i),
 //
-// the first part, -(g/2) V_i V_j (...), being antisymmetric in i and j: total momentum changes
+// L_i the inverse of the particle's moment matrix (its eigenvalues clamped near one), which makes
+// the kernel gradient exact for linear fields where the neighbourhood is full (Bonet & Lok 1999);
+// the first part, -(g/2) V_i V_j (...), is antisymmetric in i and j: total momentum changes
 // only by the bed part (the a_j (b_j - b_i) terms, zero on a flat bed) and by the walls, whose
-// mirror particles push the water back.  Pi_ij is the artificial viscosity of Monaghan (1992)
-// with the shallow-water sound speed c = sqrt(g h) and the depth as density, active only between
-// approaching particles; it captures bores.
+// mirror particles push the water back, and by the buffers of open sides.  Pi_ij, active only
+// between approaching particles, captures bores: the artificial viscosity of Monaghan (1992)
+// with the shallow-water sound speed c = sqrt(g h) and the depth as density, or the acoustic
+// Riemann solver's pressure on the jump between limited linear reconstructions of the two
+// particles' velocities to the pair's midpoint (Vila 1999).
 //
 // Well balanced: the volumes are set at t = 0 as V_j = a_j h0(x_j).  For a lake at rest on a
 // lattice (eta = h0 + b constant) the bracket V_j + a_j (b_j - b_i) = a_j (eta - b_i) is the same
@@ -49,7 +53,7 @@ namespace particula::shallow_water {
 using Vec2 = Vec<2>;
 
 /// The dissipation between approaching particles: the acoustic Riemann solver on limited
-/// reconstructions of the two sides (the default), or the artificial viscosity of Monaghan (1992).
+/// reconstructions of the two sides, or the artificial viscosity of Monaghan (1992) (the default).
 enum class Dissipation2D { riemann, artificial_viscosity };
 
 /// A 2x2 matrix (row major): a gradient-correction matrix or a velocity gradient dv_a/dx_b.
@@ -70,7 +74,7 @@ struct Options2D {
     Real dt = 0;      ///< > 0: a fixed step
     Real alpha = 0.5; ///< linear artificial viscosity (Monaghan 1992)
     Real beta = 1;    ///< quadratic artificial viscosity
-    Dissipation2D dissipation = Dissipation2D::riemann;
+    Dissipation2D dissipation = Dissipation2D::artificial_viscosity;
     /// Kernel gradients corrected so that they are exact for linear fields (Bonet & Lok 1999).
     bool correct_gradients = true;
     Real spacing = 0; ///< the initial lattice spacing (> 0); l is capped at 4 eta spacing
