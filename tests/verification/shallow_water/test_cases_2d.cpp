@@ -3,10 +3,14 @@
 // order >= 1 (a wet/dry shoreline limits a kernel method to first order); the line dam break is
 // the 1D Stoker solution in every cross-section, within the error of the 1D particle scheme of
 // the lecture at the same spacing; the circular dam break is within 2 % (L1 relative to the
-// water's volume) of the radially symmetric reference; the lake at rest stays at rest.
+// water's volume) of the radially symmetric reference; the lake at rest stays at rest; open sides
+// keep a uniform stream uniform and let a bore leave (the error left of the side within 2.5 times
+// that of a channel long enough to hold the bore; a wall there gives ten times).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <string>
 #include <vector>
 
