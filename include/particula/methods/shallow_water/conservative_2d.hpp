@@ -13,14 +13,18 @@
 // safeguarded Newton), so that l_i = eta sqrt(a_i) with a_i = 1/n_i the particle's area.  The
 // momentum equation is written with pair forces,
 //
-//     V_i v_i' = -(g/2) sum_j V_i [V_j + a_j (b_j - b_i)] (grad W(l_i) + grad W(l_j))
-//                - sum_j V_i V_j Pi_ij (grad W(l_i) + grad W(l_j))/2,
+//     V_i v_i' = -(g/2) sum_j V_i [V_j + a_j (b_j - b_i)] (G_i + G_j)
+//                - sum_j V_i V_j Pi_ij (G_i + G_j)/2,     G_i = L_i grad W(x_i - x_j, l_i),
 //
-// the first part, -(g/2) V_i V_j (...), being antisymmetric in i and j: total momentum changes
+// L_i the inverse of the particle's moment matrix (its eigenvalues clamped near one), which makes
+// the kernel gradient exact for linear fields where the neighbourhood is full (Bonet & Lok 1999);
+// the first part, -(g/2) V_i V_j (...), is antisymmetric in i and j: total momentum changes
 // only by the bed part (the a_j (b_j - b_i) terms, zero on a flat bed) and by the walls, whose
-// mirror particles push the water back.  Pi_ij is the artificial viscosity of Monaghan (1992)
-// with the shallow-water sound speed c = sqrt(g h) and the depth as density, active only between
-// approaching particles; it captures bores.
+// mirror particles push the water back, and by the buffers of open sides.  Pi_ij, active only
+// between approaching particles, captures bores: the artificial viscosity of Monaghan (1992)
+// with the shallow-water sound speed c = sqrt(g h) and the depth as density, or the acoustic
+// Riemann solver's pressure on the jump between limited linear reconstructions of the two
+// particles' velocities to the pair's midpoint (Vila 1999).
 //
 // Well balanced: the volumes are set at t = 0 as V_j = a_j h0(x_j).  For a lake at rest on a
 // lattice (eta = h0 + b constant) the bracket V_j + a_j (b_j - b_i) = a_j (eta - b_i) is the same
@@ -48,17 +52,33 @@ namespace particula::shallow_water {
 
 using Vec2 = Vec<2>;
 
+/// The dissipation between approaching particles: the acoustic Riemann solver on limited
+/// reconstructions of the two sides, or the artificial viscosity of Monaghan (1992) (the default).
+enum class Dissipation2D { riemann, artificial_viscosity };
+
+/// A 2x2 matrix (row major): a gradient-correction matrix or a velocity gradient dv_a/dx_b.
+struct Mat2 {
+    Real xx = 0, xy = 0, yx = 0, yy = 0;
+    Vec2 operator*(const Vec2 &v) const { return {xx * v[0] + xy * v[1], yx * v[0] + yy * v[1]}; }
+};
+
 struct Options2D {
     Real gravity = 9.81;
     Vec2 lo{0, 0}, hi{1, 1};
-    /// Per axis: wall (mirror particles) or periodic.
+    /// Per axis: wall (mirror particles, normal velocity reversed), periodic, or open (an
+    /// outflow buffer: the particles beyond the side coast with their velocity, pushing on the
+    /// water inside, and leave at the buffer's far edge).
     std::array<Boundary, 2> boundary{Boundary::wall, Boundary::wall};
     Real eta = 1.6;   ///< smoothing length over sqrt(area), l = eta sqrt(a)
     Real cfl = 0.3;   ///< dt = cfl min l / v_sig
     Real dt = 0;      ///< > 0: a fixed step
     Real alpha = 0.5; ///< linear artificial viscosity (Monaghan 1992)
     Real beta = 1;    ///< quadratic artificial viscosity
+    Dissipation2D dissipation = Dissipation2D::artificial_viscosity;
+    /// Kernel gradients corrected so that they are exact for linear fields (Bonet & Lok 1999).
+    bool correct_gradients = true;
     Real spacing = 0; ///< the initial lattice spacing (> 0); l is capped at 4 eta spacing
+    Real buffer = 0;  ///< width of the buffer beyond an open side
 };
 
 /// mass = sum V_i, momentum = sum V_i v_i, energy = sum V_i (|v|^2/2 + g h/2 + g b).
@@ -102,9 +122,16 @@ public:
     /// one (the part of a kernel beyond a wall is the part of its mirror inside).  The particles'
     /// depths() are the gather form, with each particle's own l_i in every term.
     Real scatter_depth(const Vec2 &p) const;
-    /// Momentum given to the water by the walls and by the bed since t = 0.
+    /// Momentum given to the water by the walls (and the mirrors of open sides) and by the bed
+    /// since t = 0.
     const Vec2 &wall_impulse() const { return m_wall_impulse; }
     const Vec2 &bed_impulse() const { return m_bed_impulse; }
+    /// Whether particle i is inside the domain (not in the buffer beyond an open side); totals()
+    /// and the errors count those inside.
+    bool inside(std::size_t i) const;
+    /// Volume and momentum of the particles that left the buffers of open sides since t = 0.
+    Real outflow_volume() const { return m_outflow_volume; }
+    const Vec2 &outflow_momentum() const { return m_outflow_momentum; }
     /// The accelerations at the current state (for tests), and the wall and bed forces.
     const std::vector<Vec2> &accelerations() const { return m_acc; }
     const Vec2 &wall_force() const { return m_wall_force; }
@@ -119,7 +146,12 @@ private:
     void add_ghosts();
     void smoothing_and_depth();
     Real solve_smoothing(std::size_t i, std::vector<Real> &r2) const;
+    void depth_and_gradients(std::size_t i);
+    Real riemann_viscosity(std::size_t i, std::size_t j, const Vec2 &dx, Real r) const;
     void accelerations_now();
+    void extrapolate_buffers();
+    void feed_inflow();
+    void remove_outflow();
     void wrap_and_reflect();
     void check() const;
 
@@ -146,11 +178,18 @@ private:
     Real m_lmax = 0, m_lcap = 0;
     Vec2 m_wall_impulse{0, 0}, m_bed_impulse{0, 0};
     Vec2 m_wall_force{0, 0}, m_bed_force{0, 0};
+    Real m_outflow_volume = 0;
+    Vec2 m_outflow_momentum{0, 0};
 
     // Real particles and mirror particles (appended): positions, velocities, and for a mirror
     // the real particle it mirrors (src).
     std::vector<Vec2> m_ex, m_ev;
     std::vector<std::size_t> m_src;
+    std::vector<unsigned char> m_flip;   // per mirror: bit 0 x reflected, bit 1 y reflected
+    std::vector<unsigned char> m_buffer; // per particle: 1 in the buffer beyond an open side
+    // Per real particle: the gradient-correction matrix and the velocity gradient (a mirror
+    // takes its source's, reflected).
+    std::vector<Mat2> m_L, m_Dv;
     std::vector<Vec2> m_fwall, m_fbed; // per particle: the parts of its force from walls, bed
     neighbours::CellList<2> m_cells;
 };
