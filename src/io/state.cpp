@@ -3,6 +3,8 @@
 #include "particula/io/state.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 #include <fmt/format.h>
 
@@ -34,6 +36,14 @@ void StateReader::fail(const std::string &what) const {
 
 void StateReader::wrong_size(std::string_view name, std::size_t expected) const {
     fail(fmt::format("record '{}' does not hold the {} values of this case", name, expected));
+}
+
+bool StateReader::next_is(std::string_view name) const {
+    std::uint32_t size = 0;
+    if (m_bytes.size() - m_pos < sizeof size) return false;
+    std::memcpy(&size, m_bytes.data() + m_pos, sizeof size);
+    return m_bytes.size() - m_pos - sizeof size >= size &&
+           m_bytes.substr(m_pos + sizeof size, size) == name;
 }
 
 void StateReader::expect_end() const {

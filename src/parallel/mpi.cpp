@@ -1,5 +1,8 @@
 #include "particula/parallel/mpi.hpp"
 
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <initializer_list>
 
@@ -60,6 +63,44 @@ bool any(bool flag) {
     return global != 0;
 #else
     return flag;
+#endif
+}
+
+unsigned any_bits(unsigned bits) {
+#ifdef PARTICULA_HAS_MPI
+    if (!g_active) return bits;
+    MPI_Allreduce(MPI_IN_PLACE, &bits, 1, MPI_UNSIGNED, MPI_BOR, MPI_COMM_WORLD);
+#endif
+    return bits;
+}
+
+std::vector<std::string> gather_to_root(const std::string &bytes) {
+#ifdef PARTICULA_HAS_MPI
+    if (!g_active) return {bytes};
+    constexpr std::size_t piece = std::size_t(1) << 30;
+    // One rank after the other: the size, then the bytes in pieces that fit an int count.
+    if (g_rank != 0) {
+        const std::uint64_t size = bytes.size();
+        MPI_Send(&size, 1, MPI_UINT64_T, 0, 0, MPI_COMM_WORLD);
+        for (std::size_t at = 0; at < bytes.size(); at += piece)
+            MPI_Send(bytes.data() + at, int(std::min(piece, bytes.size() - at)), MPI_BYTE, 0, 1,
+                     MPI_COMM_WORLD);
+        return {};
+    }
+    std::vector<std::string> all(static_cast<std::size_t>(g_size));
+    all[0] = bytes;
+    for (int r = 1; r < g_size; ++r) {
+        std::uint64_t size = 0;
+        MPI_Recv(&size, 1, MPI_UINT64_T, r, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        std::string &s = all[std::size_t(r)];
+        s.resize(std::size_t(size));
+        for (std::size_t at = 0; at < s.size(); at += piece)
+            MPI_Recv(s.data() + at, int(std::min(piece, s.size() - at)), MPI_BYTE, r, 1,
+                     MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    }
+    return all;
+#else
+    return {bytes};
 #endif
 }
 

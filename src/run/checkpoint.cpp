@@ -16,6 +16,7 @@
 
 #include "particula/core/error.hpp"
 #include "particula/io/atomic_file.hpp"
+#include "particula/parallel/mpi.hpp"
 
 namespace particula::run {
 
@@ -26,6 +27,8 @@ namespace {
 constexpr std::string_view magic = "particula checkpoint 1\n";
 constexpr std::string_view checkpoint_prefix = "checkpoint_";
 constexpr std::string_view checkpoint_suffix = ".state";
+constexpr std::string_view ranks_record = "distributed.ranks";
+constexpr std::string_view rank_record = "distributed.rank_state";
 
 /// The number of a checkpoint file, or 0 for any other name.
 std::uint64_t sequence_of(const fs::path &file) {
@@ -82,6 +85,19 @@ DriverState read_driver(io::StateReader &r) {
     if (index.size() != time.size()) throw InputError("the snapshot list is damaged");
     for (std::size_t k = 0; k < index.size(); ++k) d.snapshots.emplace_back(index[k], time[k]);
     return d;
+}
+
+/// The method's state into w (rank 0), or in a distributed run every rank's, gathered on rank
+/// 0 (w is null on the others).  The same answer on every rank.
+bool save_method_state(io::StateWriter *w, const Simulation &sim) {
+    if (!parallel::active()) return sim.save_state(*w);
+    io::StateWriter mine;
+    if (!sim.save_state(mine)) return false;
+    const std::vector<std::string> all = parallel::gather_to_root(mine.bytes());
+    if (w == nullptr) return true;
+    w->value(ranks_record, int(all.size()));
+    for (const std::string &part : all) w->text(rank_record, part);
+    return true;
 }
 
 std::string read_file(const fs::path &file) {
@@ -152,7 +168,7 @@ bool write_checkpoint(const fs::path &dir, const CheckpointInfo &info, const Dri
     w.text("version", info.version);
     w.text("git_revision", info.git_revision);
     write_driver(w, driver);
-    if (!sim.save_state(w)) return false;
+    if (!save_method_state(&w, sim)) return false;
     const std::string &body = w.bytes();
     std::string file(magic);
     file += body;
@@ -194,10 +210,36 @@ LoadedCheckpoint read_checkpoint(const fs::path &file) {
     c.info.git_revision = r.text("git_revision");
     try {
         c.driver = read_driver(r);
+        if (r.next_is(ranks_record)) c.ranks = r.value<int>(ranks_record);
     } catch (const InputError &e) {
         throw damaged(e.what());
     }
     return c;
+}
+
+bool send_checkpoint_state(const Simulation &sim) { return save_method_state(nullptr, sim); }
+
+io::StateReader &method_state_of(LoadedCheckpoint &c, std::string &part,
+                                 std::unique_ptr<io::StateReader> &reader) {
+    const int ranks = parallel::active() ? parallel::size() : 0;
+    const std::string name = c.file.filename().string();
+    if (c.ranks != ranks && c.ranks == 0)
+        throw InputError(fmt::format("{} was written by a run without mpirun: resume it without "
+                                     "mpirun (particula resume DIR)",
+                                     name));
+    if (c.ranks != ranks)
+        throw InputError(fmt::format("{} was written by a run on {} MPI ranks: resume it on as "
+                                     "many (mpirun -np {} particula resume DIR)",
+                                     name, c.ranks, c.ranks));
+    if (ranks == 0) return *c.method_state;
+    for (int r = 0; r < ranks; ++r) {
+        std::string s = c.method_state->text(rank_record);
+        if (r == parallel::rank()) part = std::move(s);
+    }
+    c.method_state->expect_end();
+    reader = std::make_unique<io::StateReader>(
+        part, fmt::format("{} (rank {})", c.file.string(), parallel::rank()));
+    return *reader;
 }
 
 } // namespace particula::run

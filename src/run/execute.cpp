@@ -57,12 +57,18 @@ private:
     void output();
     void step_to(Real target);
     void after_step(Real target);
+    /// The stop request (any rank) and, in a distributed run, rank 0's decisions that follow
+    /// its clock (a checkpoint or a copy of the state due), agreed by every rank before a
+    /// step: one collective.
+    unsigned agree_before_step() const;
+    bool writes_state() const { return m_dir || m_opt.follower; }
     void checkpoint();
     void keep_good_state();
     void fail(const Error &e);
     void close_directory(const std::string &status, const std::string &error);
 
     static constexpr std::size_t no_limit = std::numeric_limits<std::size_t>::max();
+    static constexpr unsigned stop_bit = 1, checkpoint_bit = 2, copy_bit = 4;
 
     PreparedRun &m_run;
     const RunOptions &m_opt;
@@ -80,6 +86,7 @@ private:
     Real m_next_checkpoint_time = std::numeric_limits<Real>::infinity();
     std::size_t m_stop_at_step = no_limit; ///< replaying to the last finite state
     bool m_in_step = false;                ///< inside the method's step (a throw leaves it)
+    unsigned m_agreed = 0;                 ///< agree_before_step of the step taken last
     GoodState m_good;
     Progress m_progress;
 };
@@ -160,7 +167,8 @@ void Driver::step_to(Real target) {
     while (m_sim.time() < target) {
         if (m_summary.steps >= m_stop_at_step) return;
         // Every rank of a distributed run stops at the same step.
-        if (parallel::any(m_opt.stop && m_opt.stop->load())) {
+        m_agreed = agree_before_step();
+        if ((m_agreed & stop_bit) != 0) {
             m_summary.interrupted = true;
             return;
         }
@@ -174,6 +182,18 @@ void Driver::step_to(Real target) {
                                        m_summary.steps, before));
         after_step(target);
     }
+}
+
+unsigned Driver::agree_before_step() const {
+    unsigned bits = m_opt.stop && m_opt.stop->load() ? stop_bit : 0;
+    if (!parallel::active()) return bits;
+    if (m_dir) {
+        const bool wall_kind = m_run.checkpoint_every.kind == CheckpointEvery::Kind::wall;
+        if (wall_kind && wall() - m_last_checkpoint >= m_run.checkpoint_every.wall_seconds)
+            bits |= checkpoint_bit;
+        if (wall() - m_good.wall > m_good.interval) bits |= copy_bit;
+    }
+    return parallel::any_bits(bits);
 }
 
 void Driver::after_step(Real target) {
@@ -201,18 +221,27 @@ void Driver::after_step(Real target) {
         due = steps % std::uint64_t(every.steps) == 0;
         break;
     case CheckpointEvery::Kind::wall:
-        due = wall() - m_last_checkpoint >= every.wall_seconds;
+        due = parallel::active() ? (m_agreed & checkpoint_bit) != 0
+                                 : wall() - m_last_checkpoint >= every.wall_seconds;
         break;
     }
+    const bool copy_due = parallel::active() ? (m_agreed & copy_bit) != 0
+                                             : m_dir && wall() - m_good.wall > m_good.interval;
     if (due)
         checkpoint();
-    else if (m_dir && wall() - m_good.wall > m_good.interval)
+    else if (copy_due)
         keep_good_state();
 }
 
 void Driver::checkpoint() {
-    if (!m_dir) return;
+    if (!writes_state()) return;
     ++m_sequence;
+    // The other ranks of a distributed run send their parts to rank 0, which writes the file.
+    if (!m_dir) {
+        if (!send_checkpoint_state(m_sim)) --m_sequence;
+        keep_good_state();
+        return;
+    }
     const CheckpointInfo info{m_dir->info().run_name, m_run.method, m_dir->info().resolved_case,
                               version(), git_revision()};
     if (!write_checkpoint(m_dir->path(), info, state(), m_sim)) --m_sequence;
@@ -221,7 +250,7 @@ void Driver::checkpoint() {
 }
 
 void Driver::keep_good_state() {
-    if (!m_dir) return;
+    if (!writes_state()) return;
     const double start = wall();
     io::StateWriter w(std::move(m_good.spare));
     if (!m_sim.save_state(w)) return;
@@ -239,29 +268,31 @@ void Driver::fail(const Error &e) {
     // the state as it is.)  A failed step fails on every rank of a distributed run together,
     // and its last state is gathered from all of them; any other error there is rank 0's alone.
     const bool bad_state = dynamic_cast<const RunError *>(&e) != nullptr;
-    if (m_opt.follower) {
-        if (bad_state) (void)m_sim.snapshot();
-        return;
-    }
-    if (!m_dir) return;
+    // Any other error of a distributed run is rank 0's alone: no collective step from here.
+    const bool together = bad_state || !parallel::active();
+    if (!writes_state() || (m_opt.follower && !together)) return;
     try {
         const std::size_t steps = m_summary.steps;
         const std::size_t last_finite = m_in_step || steps == 0 ? steps : steps - 1;
         if (!bad_state) {
-            checkpoint();
+            if (together) checkpoint();
         } else if (!m_good.method_state.empty() && last_finite >= m_good.driver.steps) {
+            // Every rank of a distributed run goes back to its copy and steps again.
             io::StateReader r(m_good.method_state, "the last finite state");
             m_sim.load_state(r);
             const std::size_t index = m_index;
             restore(m_good.driver);
-            m_dir->restore(m_good.driver);
+            if (m_dir) m_dir->restore(m_good.driver);
             m_index = index;
             m_stop_at_step = last_finite;
             step_to(m_run.output_times[m_target]);
             checkpoint();
         }
-        if (bad_state || !parallel::active())
-            m_dir->write_snapshot(m_index, m_sim.snapshot(), m_summary.steps);
+        if (together) {
+            Snapshot s = m_sim.snapshot(); // gathered from every rank of a distributed run
+            if (m_dir) m_dir->write_snapshot(m_index, std::move(s), m_summary.steps);
+        }
+        if (!m_dir) return;
         m_dir->finish_snapshots();
         m_dir->flush_diagnostics();
     } catch (const Error &written) {

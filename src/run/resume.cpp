@@ -2,6 +2,8 @@
 #include "particula/run/resume.hpp"
 
 #include <algorithm>
+#include <memory>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -77,7 +79,11 @@ ResumedRun prepare_resume(const fs::path &dir, const std::vector<std::string> &o
     if (r.prepared.method != c.info.method)
         throw InputError(fmt::format("{}: the checkpoint's method {} is not its case's {}",
                                      c.file.string(), c.info.method, r.prepared.method));
-    r.prepared.sim->load_state(*c.method_state);
+    std::string part;
+    std::unique_ptr<io::StateReader> reader;
+    io::StateReader &state = method_state_of(c, part, reader);
+    r.prepared.sim->load_state(state);
+    state.expect_end();
     c.method_state->expect_end();
     const Real t = r.prepared.sim->time();
     if (r.prepared.t_end < t)

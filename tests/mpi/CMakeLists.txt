@@ -19,3 +19,15 @@ add_test(NAME mpi.rank_killed COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_ran
 set_tests_properties(mpi.rank_killed PROPERTIES LABELS mpi ENVIRONMENT "${mpi_env}" TIMEOUT 120)
 add_test(NAME mpi.halo_kept COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_halo_kept.sh" $<TARGET_FILE:particula>)
 set_tests_properties(mpi.halo_kept PROPERTIES LABELS mpi ENVIRONMENT "${mpi_env}" TIMEOUT 120)
+# Checkpoints and resume across ranks: SIGTERM mid-run and mpirun ... resume on 1, 2 and 3 ranks,
+# equal to the uninterrupted run bit for bit; other rank counts refused.  With walls (every
+# step a rebuild) and periodic (the Verlet lists and the halo kept between rebuilds).
+function(particula_mpi_resume_test name)
+  add_test(NAME mpi.resume_${name} COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_resume.sh"
+           $<TARGET_FILE:particula> ${ARGN})
+  set_tests_properties(mpi.resume_${name} PROPERTIES LABELS mpi ENVIRONMENT "${mpi_env}" TIMEOUT 180)
+endfunction()
+particula_mpi_resume_test(sod sod --set particles.count=200 --set time.end=0.1 --set "output.times=[0.05]" --set output.csv=false)
+particula_mpi_resume_test(kelvin_helmholtz_2d kelvin_helmholtz_2d --set particles.count=24 --set time.end=0.1 --set "output.times=[0.05]" --set output.csv=false)
+add_test(NAME mpi.physical_check COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_physical_check.sh" $<TARGET_FILE:particula>)
+set_tests_properties(mpi.physical_check PROPERTIES LABELS mpi ENVIRONMENT "${mpi_env}" TIMEOUT 120)

@@ -81,6 +81,8 @@ public:
     }
     std::string text(std::string_view name) { return std::string(record(name, 1, false)); }
 
+    /// Whether the next record is named `name` (false at the end).
+    bool next_is(std::string_view name) const;
     /// Whether every record has been read.
     bool at_end() const { return m_pos == m_bytes.size(); }
     /// Throws InputError unless every record has been read (a layout that holds more).

@@ -3,6 +3,9 @@
 // (PARTICULA_MPI) and started by an MPI launcher (mpirun, srun); otherwise the process is the
 // one rank of a run of one, and every function here answers as such.  This header does not
 // include <mpi.h>, so that code built without MPI can ask.
+#include <string>
+#include <vector>
+
 namespace particula::parallel {
 
 /// Whether the program was built with MPI.
@@ -29,5 +32,10 @@ int rank();
 int size();
 /// Whether `flag` holds on any rank (the flag itself when not active); collective.
 bool any(bool flag);
+/// The bitwise or of `bits` over the ranks (the bits themselves when not active); collective.
+unsigned any_bits(unsigned bits);
+/// Every rank's `bytes` on rank 0, in rank order (empty elsewhere; `{bytes}` when not
+/// active); collective.  Any size: sent in pieces of at most 1 GiB.
+std::vector<std::string> gather_to_root(const std::string &bytes);
 
 } // namespace particula::parallel

@@ -61,9 +61,16 @@ std::vector<std::filesystem::path> list_checkpoints(const std::filesystem::path 
 
 /// Writes checkpoint number `driver.sequence` into `dir` atomically, then removes every older
 /// one but the previous.  False (nothing written) where the method writes no checkpoints.
-/// Throws IoError.
+/// Throws IoError.  In a run across processes (mpirun) the method's part holds every rank's
+/// state, gathered on rank 0 in rank order (`distributed.ranks`, then one record per rank;
+/// collective with send_checkpoint_state on the other ranks): it continues on as many ranks.
 bool write_checkpoint(const std::filesystem::path &dir, const CheckpointInfo &info,
                       const DriverState &driver, const Simulation &sim);
+
+/// On the ranks other than 0 of a distributed run: their part of checkpoint number N, sent to
+/// rank 0 while it writes it (collective with write_checkpoint).  False where the method
+/// writes no checkpoints.
+bool send_checkpoint_state(const Simulation &sim);
 
 /// A checkpoint read and checked: its facts, the driver's state, and a reader positioned at
 /// the method's state (for Simulation::load_state).
@@ -73,7 +80,15 @@ struct LoadedCheckpoint {
     DriverState driver;
     std::shared_ptr<const std::string> bytes;
     std::unique_ptr<io::StateReader> method_state;
+    int ranks = 0; ///< the ranks that wrote it (0: a run without mpirun)
 };
+
+/// The state of this process's method in `c`: `c.method_state` itself, or in a distributed
+/// run this rank's part (kept in `part`).  InputError, naming the command that continues it,
+/// for a checkpoint of another number of ranks or of a run with or without mpirun when this
+/// is the other.
+io::StateReader &method_state_of(LoadedCheckpoint &c, std::string &part,
+                                 std::unique_ptr<io::StateReader> &reader);
 
 /// Reads `file`; InputError naming the file if it is truncated, damaged (checksum) or not a
 /// checkpoint.

@@ -150,7 +150,7 @@ public:
             m_solver.save_state(w);
             return true;
         } else {
-            return false; // a distributed run writes no checkpoints yet
+            return false; // an engine without checkpoints
         }
     }
     void load_state(io::StateReader &r) override {

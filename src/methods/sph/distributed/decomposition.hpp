@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <mpi.h>
@@ -55,6 +56,12 @@ public:
         return int(it - (m_split.begin() + 1));
     }
     std::size_t rebalances() const { return m_rebalances; }
+    /// The cuts and the count of rebalances, for checkpoints.
+    const std::vector<std::uint64_t> &cuts() const { return m_split; }
+    void restore(std::vector<std::uint64_t> cuts, std::size_t rebalances) {
+        m_split = std::move(cuts);
+        m_rebalances = rebalances;
+    }
 
     /// New cuts from the keys of this rank's particles and their work (collective): the work
     /// is summed in 2^16 buckets of the curve over all ranks, and rank r's range starts at the

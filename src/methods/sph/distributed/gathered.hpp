@@ -12,6 +12,7 @@
 
 #include "distributed/comm.hpp"
 #include "distributed/solver.hpp"
+#include "particula/io/state.hpp"
 
 namespace particula::sph::distributed {
 
@@ -30,6 +31,13 @@ public:
 
     /// Gathers the state of the last step on rank 0 (collective; once per step).
     void gather() const;
+
+    /// This rank's part of the run (not gathered): each rank saves and loads its own.
+    void save_state(io::StateWriter &w) const { m_solver.save_state(w); }
+    void load_state(io::StateReader &r) {
+        m_solver.load_state(r);
+        m_gathered_step = -1;
+    }
 
     std::span<const Vec<D>> x() const { return m_x; }
     std::span<const Vec<D>> v() const { return m_v; }

@@ -49,6 +49,8 @@
 #include "engine/time_step.hpp"
 #include "particula/core/box.hpp"
 #include "particula/core/error.hpp"
+#include "particula/core/particle_check.hpp"
+#include "particula/io/state.hpp"
 #include "particula/methods/sph/settings.hpp"
 #include "particula/neighbours/cell_list.hpp"
 
@@ -87,6 +89,12 @@ public:
     std::size_t rebalances() const { return m_dec.rebalances(); }
 
     Real step(Real t_stop);
+
+    /// Checkpoints: this rank's part of the run (its particles and halo in their order, the
+    /// Verlet lists over them, what the halo was chosen with, the cuts), so that a solver built
+    /// from the same case on as many ranks and loaded continues bit for bit.
+    void save_state(io::StateWriter &w) const;
+    void load_state(io::StateReader &r);
 
 private:
     void check_initial(const InitialData<D> &init) const;
@@ -345,24 +353,39 @@ void Solver<D, K>::thermodynamics() {
 
 template <int D, class K>
 void Solver<D, K>::check_finite() {
-    // The smallest identifier with a bad value on any rank, so that the message does not
-    // depend on the ranks.
-    auto bad_field = [&](std::size_t i) -> const char * {
-        if (const char *bad = engine::bad_field(m_p, i)) return bad;
-        return m_p.rho[i] > 0 ? nullptr : "density";
+    // The smallest identifiers with a non-finite value and with a finite one that is not
+    // physical (beyond a wall, a density not > 0) on any rank, in one reduction, so that the
+    // message does not depend on the ranks; the serial solver's order of the checks.
+    constexpr std::uint64_t none = ~std::uint64_t(0);
+    std::array<std::uint64_t, 2> first{none, none};
+    for (std::size_t k = 0; k < m_own; ++k) {
+        const std::size_t i = own(k);
+        if (engine::bad_field(m_p, i) != nullptr)
+            first[0] = std::min<std::uint64_t>(first[0], m_p.id[i]);
+        else if (engine::physical_fault(m_p, i, m_box, m_boundaries))
+            first[1] = std::min<std::uint64_t>(first[1], m_p.id[i]);
+    }
+    MPI_Allreduce(MPI_IN_PLACE, first.data(), 2, MPI_UINT64_T, MPI_MIN, MPI_COMM_WORLD);
+    // The rank holding the particle throws; collectively gives every rank its message.
+    auto held = [&](std::uint64_t id, auto fail) {
+        collectively([&] {
+            for (std::size_t k = 0; k < m_own; ++k)
+                if (const std::size_t i = own(k); m_p.id[i] == id) fail(i);
+        });
     };
-    std::uint64_t first = ~std::uint64_t(0);
-    for (std::size_t k = 0; k < m_own; ++k)
-        if (bad_field(own(k)) != nullptr) first = std::min<std::uint64_t>(first, m_p.id[own(k)]);
-    MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_UINT64_T, MPI_MIN, MPI_COMM_WORLD);
-    collectively([&] {
-        for (std::size_t k = 0; k < m_own; ++k)
-            if (const std::size_t i = own(k); m_p.id[i] == first)
-                throw RunError(fmt::format("sph: non-finite {} of particle {} at step {}, t = {}",
-                                           bad_field(i), first, m_step, m_t));
-    });
+    if (first[0] != none)
+        held(first[0], [&](std::size_t i) {
+            throw RunError(fmt::format("sph: non-finite {} of particle {} at step {}, t = {}",
+                                       engine::bad_field(m_p, i), first[0], m_step, m_t));
+        });
     if (!std::isfinite(m_dt_next) || !(m_dt_next > 0))
         throw RunError(fmt::format("sph: non-finite time step at step {}, t = {}", m_step, m_t));
+    if (first[1] != none)
+        held(first[1], [&](std::size_t i) {
+            check_particles("sph", 1, std::size_t(m_step), m_t, [&](std::size_t) {
+                return engine::physical_fault(m_p, i, m_box, m_boundaries);
+            });
+        });
 }
 
 template <int D, class K>
@@ -399,3 +422,4 @@ Real Solver<D, K>::global_median_h() const {
 } // namespace particula::sph::distributed
 
 #include "distributed/solver_exchange.hpp"
+#include "distributed/solver_state.hpp"

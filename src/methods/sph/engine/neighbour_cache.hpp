@@ -179,13 +179,17 @@ public:
         w.value("sph.verlet_skin", m_skin);
         w.array("sph.verlet_x_ref", m_x_ref);
         w.array("sph.verlet_radius", m_vl_radius);
-        w.array("sph.verlet_count", m_vl_count);
-        std::vector<std::uint32_t> flat;
+        // Entries not computed (the halo of a distributed run) have no lists of their own.
+        std::vector<std::uint32_t> count(m_vl_count), flat;
+        for (std::size_t i = 0; i < count.size(); ++i)
+            if (!computed.empty() && computed[i] == 0) count[i] = 0;
+        w.array("sph.verlet_count", count);
         if (m_verlet_valid)
-            for (std::size_t i = 0; i < m_vl_count.size(); ++i) {
-                const auto list = verlet_list(i);
-                flat.insert(flat.end(), list.begin(), list.end());
-            }
+            for (std::size_t i = 0; i < count.size(); ++i)
+                if (count[i] > 0) {
+                    const auto list = verlet_list(i);
+                    flat.insert(flat.end(), list.begin(), list.end());
+                }
         w.array("sph.verlet_lists", flat);
         // Individual time steps rebuild lists one by one: the paths of the particles and where
         // each list was built, and the storage's size, which decides the next full rebuild (old

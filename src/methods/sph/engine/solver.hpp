@@ -433,19 +433,7 @@ void Solver<D, K, S>::check_finite() const {
 
 template <int D, class K, class S>
 std::optional<ParticleFault> Solver<D, K, S>::physical_fault(std::size_t i) const {
-    const Vec<D> &x = m_p.x[i];
-    auto where = [&] {
-        std::vector<Real> at;
-        for (int a = 0; a < D; ++a) at.push_back(x[a]);
-        return at;
-    };
-    for (int a = 0; a < D; ++a)
-        if (m_boundaries.wall(a) && !between_walls(x[a], m_box.lo[a], m_box.hi[a]))
-            return ParticleFault{m_p.id[i], where(), "", x[a],
-                                 walls_rule(a, m_box.lo[a], m_box.hi[a])};
-    if (!(m_p.rho[i] > 0))
-        return ParticleFault{m_p.id[i], where(), "density", m_p.rho[i], "must be > 0"};
-    return std::nullopt;
+    return engine::physical_fault(m_p, i, m_box, m_boundaries);
 }
 
 } // namespace particula::sph
