@@ -3,9 +3,11 @@
 // one value, an exchange of byte buffers between every pair of ranks (MPI_Alltoallv) and the
 // collective form of a RunError (a failure on one rank stops every rank with its message).
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <mpi.h>
@@ -85,11 +87,16 @@ public:
         for (const auto &b : m_send) total += b.size();
         return total;
     }
-    /// Exchanges the buffers; what came is valid until the next exchange.
-    const Received &run() {
+    /// Exchanges the buffers; what came is valid until the next exchange.  With `receive`
+    /// (the bytes each rank sends this one, known from an earlier exchange of the same
+    /// particles) the counts are not exchanged first.
+    const Received &run(const std::vector<int> *receive = nullptr) {
         const auto ranks = std::size_t(world_size());
         m_scount.assign(ranks, 0);
-        m_rcount.assign(ranks, 0);
+        if (receive != nullptr)
+            m_rcount = *receive;
+        else
+            m_rcount.assign(ranks, 0);
         m_sdispl.assign(ranks + 1, 0);
         m_rdispl.assign(ranks + 1, 0);
         for (std::size_t r = 0; r < ranks; ++r) {
@@ -98,7 +105,8 @@ public:
                 throw RunError("sph: more than 2 GiB of particles for one rank in one exchange");
             m_scount[r] = int(bytes);
         }
-        MPI_Alltoall(m_scount.data(), 1, MPI_INT, m_rcount.data(), 1, MPI_INT, MPI_COMM_WORLD);
+        if (receive == nullptr)
+            MPI_Alltoall(m_scount.data(), 1, MPI_INT, m_rcount.data(), 1, MPI_INT, MPI_COMM_WORLD);
         for (std::size_t r = 0; r < ranks; ++r) {
             m_sdispl[r + 1] = m_sdispl[r] + m_scount[r];
             m_rdispl[r + 1] = m_rdispl[r] + m_rcount[r];
@@ -123,23 +131,49 @@ private:
 
 /// Runs f on every rank; a RunError on any of them is thrown on all, with the message of the
 /// lowest rank that failed, so that no rank waits in a collective call for one that left.
-template <class F>
-void collectively(F &&f) {
+/// Then, in the same reduction, whether holds() is true on every rank.
+template <class F, class Holds>
+bool collectively_all(F &&f, Holds &&holds) {
     std::string message;
-    int failed = world_size();
+    std::array<int, 2> failed_held{world_size(), 1};
     try {
         f();
+        failed_held[1] = holds() ? 1 : 0;
     } catch (const RunError &e) {
         message = e.what();
-        failed = world_rank();
+        failed_held[0] = world_rank();
     }
-    MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-    if (failed == world_size()) return;
+    MPI_Allreduce(MPI_IN_PLACE, failed_held.data(), 2, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    const int failed = failed_held[0];
+    if (failed == world_size()) return failed_held[1] == 1;
     int length = int(message.size());
     MPI_Bcast(&length, 1, MPI_INT, failed, MPI_COMM_WORLD);
     message.resize(std::size_t(length));
     MPI_Bcast(message.data(), length, MPI_CHAR, failed, MPI_COMM_WORLD);
     throw RunError(message);
+}
+template <class F>
+void collectively(F &&f) {
+    collectively_all(std::forward<F>(f), [] { return true; });
+}
+
+/// The largest of each value over the ranks but the last, which is summed, in one reduction
+/// (a few values: MPI reduces them in one piece).  The sum is of integers held exactly in
+/// doubles (below 2^53), so that every rank gets the same value whatever the order.
+template <std::size_t N>
+std::array<Real, N> max_and_sum_all(std::array<Real, N> v) {
+    static MPI_Op op = MPI_OP_NULL;
+    if (op == MPI_OP_NULL)
+        MPI_Op_create(
+            [](void *in, void *inout, int *len, MPI_Datatype *) {
+                const Real *a = static_cast<const Real *>(in);
+                Real *b = static_cast<Real *>(inout);
+                for (int k = 0; k + 1 < *len; ++k) b[k] = std::max(a[k], b[k]);
+                b[*len - 1] += a[*len - 1];
+            },
+            1, &op);
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), int(N), MPI_DOUBLE, op, MPI_COMM_WORLD);
+    return v;
 }
 
 } // namespace particula::sph::distributed

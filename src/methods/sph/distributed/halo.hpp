@@ -66,4 +66,21 @@ Real distance2(const Vec<D> &x, const Region<D> &r, const Box<D> &box) {
     return d2;
 }
 
+/// Squared distance between the boxes of two regions, through the nearest image on periodic
+/// axes: no point of a's box is nearer to b's (the same differences, rounded alike).
+template <int D>
+Real distance2(const Region<D> &a, const Region<D> &b, const Box<D> &box) {
+    Real d2 = 0;
+    for (int k = 0; k < D; ++k) {
+        auto gap = [&](Real shift) {
+            return std::max({Real(0), b.lo[k] - (a.hi[k] + shift), (a.lo[k] + shift) - b.hi[k]});
+        };
+        Real g = gap(0);
+        if (box.periodic[std::size_t(k)])
+            g = std::min({g, gap(box.length(k)), gap(-box.length(k))});
+        d2 += g * g;
+    }
+    return d2;
+}
+
 } // namespace particula::sph::distributed

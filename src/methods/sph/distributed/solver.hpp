@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <numeric>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -100,7 +101,8 @@ private:
     void check_initial(const InitialData<D> &init) const;
     void compute_forces();
     engine::DensityMode density_mode() const;
-    void solve_density(engine::DensityMode mode, Real h_cell);
+    /// The h-rho solve (with the halo) from the largest h over all ranks, h_max.
+    void solve_density(engine::DensityMode mode, Real h_cell, Real h_max);
     void set_h();
     void thermodynamics();
     void check_finite();
@@ -120,7 +122,10 @@ private:
     void refresh_halo(ColumnMask mask);
     /// Back to this rank's particles only, in their order.
     void drop_halo();
-    Real global_median_h() const;
+    /// The median h of a fixed sample of identifiers and the largest h, over all ranks (one
+    /// collective).
+    std::pair<Real, Real> global_median_max_h() const;
+    Real global_median_h() const { return global_median_max_h().first; }
     Real global_max_h() const;
     /// Where this rank's particle k is: k, or its place among the halo.
     std::size_t own(std::size_t k) const { return m_merged ? m_own_slot[k] : k; }
@@ -141,18 +146,21 @@ private:
     mutable std::vector<int> m_sample_counts; ///< of the median's sample, per rank
     std::vector<Real> m_h_start;              ///< h before a density loop, to start it again
     std::vector<std::uint64_t> m_work;        ///< per particle of this rank, from the last step
+    std::uint64_t m_work_total = 0, m_work_most = 0; ///< over all ranks, the largest of a rank
     Real m_imbalance = 1;
     // The halo: what this rank sent to each rank (its particle numbers before the merge),
     // where its particles and the received ones went in the merged order, the reaches.
     std::vector<std::vector<std::size_t>> m_sent;
     std::vector<std::size_t> m_own_slot, m_halo_slot;
-    std::vector<Real> m_h_sent;  ///< h of this rank's particles when the halo was chosen
-    std::vector<Vec<D>> m_x_ref; ///< their positions then
-    Real m_reach = 0;            ///< this rank's density reach (with the skin)
-    Real m_margin = 1;           ///< growth of h the halo allows for
-    Real m_skin = 0;             ///< the Verlet skin of the last rebuild (0: no lists)
-    Real m_disp = 0;             ///< largest displacement since, over all ranks
-    bool m_merged = false;       ///< the halo is in the arrays
+    std::vector<std::size_t> m_halo_from; ///< halo particles received from each rank
+    std::vector<int> m_refresh_bytes;     ///< what a refresh receives from each rank
+    std::vector<Real> m_h_sent;           ///< h of this rank's particles when the halo was chosen
+    std::vector<Vec<D>> m_x_ref;          ///< their positions then
+    Real m_reach = 0;                     ///< this rank's density reach (with the skin)
+    Real m_margin = 1;                    ///< growth of h the halo allows for
+    Real m_skin = 0;                      ///< the Verlet skin of the last rebuild (0: no lists)
+    Real m_disp = 0;                      ///< largest displacement since, over all ranks
+    bool m_merged = false;                ///< the halo is in the arrays
     Real m_t = 0;
     Real m_dt_next = 0;
     long m_step = 0;
@@ -198,7 +206,8 @@ Solver<D, K>::Solver(InitialData<D> init, const Settings &settings)
     m_h_fixed = m_set.h_fixed;
     // (The fixed h of an adaptive solve, as on one process.)
     if (m_set.smoothing == SmoothingLength::fixed && !(m_h_fixed > 0)) {
-        solve_density(engine::DensityMode::adaptive, global_median_h());
+        const auto [h_median, h_max] = global_median_max_h();
+        solve_density(engine::DensityMode::adaptive, h_median, h_max);
         drop_halo();
         m_h_fixed = global_median_h();
     }
@@ -263,12 +272,13 @@ void Solver<D, K>::compute_forces() {
     } else {
         refresh_halo(column_bit(m_p, m_p.x) | column_bit(m_p, m_p.v));
     }
-    solve_density(mode, global_median_h());
+    const auto [h_cell, h_largest] = global_median_max_h();
+    solve_density(mode, h_cell, h_largest);
     thermodynamics();
     refresh_halo(columns_with_role(m_p, engine::ghost_after_density));
     m_comm.halo = m_n - m_own;
     engine::copy_to_ghosts<engine::ghost_after_density>(m_p, m_n, m_source);
-    const Real h_median = global_median_h(), h_max = global_max_h();
+    const auto [h_median, h_max] = global_median_max_h();
     engine::ForceLoop<D, K, Grid> forces(m_set, m_box, m_p, m_cache, m_pair, m_n);
     m_dt_next = min_all(forces.run(h_median, m_stats, h_max));
     engine::drop_ghosts(m_p, m_n);
@@ -295,9 +305,9 @@ void Solver<D, K>::set_h() {
 }
 
 template <int D, class K>
-void Solver<D, K>::solve_density(engine::DensityMode mode, Real h_cell) {
+void Solver<D, K>::solve_density(engine::DensityMode mode, Real h_cell, Real h_max) {
     const Real support = K::support;
-    Real hmax = global_max_h();
+    Real hmax = h_max;
     Real growth = Real(1.5);
     std::vector<Real> &h_start = m_h_start;
     h_start.resize(m_own);
@@ -315,12 +325,16 @@ void Solver<D, K>::solve_density(engine::DensityMode mode, Real h_cell) {
                                support * Real(1.1) * h_cell);
             m_stats.search_seconds += omp_get_wtime() - t_search;
             const double t_density = omp_get_wtime();
-            collectively([&] {
-                engine::DensitySolve<D, K, Grid>(m_set, m_box, m_p, m_cache, m_n)
-                    .run(mode, search_h, h_cell, m_stats, m_step, m_t);
-            });
+            // A failure on any rank, and whether the halo covered every gather, in one
+            // reduction.
+            const bool covered = collectively_all(
+                [&] {
+                    engine::DensitySolve<D, K, Grid>(m_set, m_box, m_p, m_cache, m_n)
+                        .run(mode, search_h, h_cell, m_stats, m_step, m_t);
+                },
+                [&] { return halo_covered(); });
             m_stats.density_seconds += omp_get_wtime() - t_density;
-            if (!any_all(!halo_covered())) break;
+            if (covered) break;
             // A reach was too short: the same loop again, from the same h, with a wider halo.
             for (std::size_t k = 0; k < m_own; ++k) m_p.h[own(k)] = h_start[k];
             drop_halo();
@@ -396,12 +410,17 @@ Real Solver<D, K>::global_max_h() const {
 }
 
 template <int D, class K>
-Real Solver<D, K>::global_median_h() const {
-    // Every stride-th identifier, whichever rank holds it: the same sample on any ranks.
+std::pair<Real, Real> Solver<D, K>::global_median_max_h() const {
+    // Every stride-th identifier, whichever rank holds it: the same sample on any ranks; and
+    // after each rank's share its largest h.
     const std::size_t stride = std::max<std::size_t>(1, m_total / 4096);
     std::vector<Real> mine;
-    for (std::size_t k = 0; k < m_own; ++k)
+    Real h_max = 0;
+    for (std::size_t k = 0; k < m_own; ++k) {
         if ((m_p.id[own(k)] - 1) % stride == 0) mine.push_back(m_p.h[own(k)]);
+        h_max = std::max(h_max, m_p.h[own(k)]);
+    }
+    mine.push_back(h_max);
     // Each rank's share of the sample changes only with its particles (migration).
     std::vector<int> &counts = m_sample_counts;
     const int count = int(mine.size());
@@ -414,9 +433,17 @@ Real Solver<D, K>::global_median_h() const {
     std::vector<Real> hs(std::size_t(displs.back() + counts.back()));
     MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, hs.data(), counts.data(), displs.data(),
                    MPI_DOUBLE, MPI_COMM_WORLD);
-    auto mid = hs.begin() + std::ptrdiff_t(hs.size() / 2);
-    std::nth_element(hs.begin(), mid, hs.end());
-    return *mid;
+    std::vector<Real> sample;
+    sample.reserve(hs.size());
+    h_max = 0;
+    for (std::size_t r = 0; r < counts.size(); ++r) {
+        const auto begin = hs.begin() + displs[r], last = begin + counts[r] - 1;
+        sample.insert(sample.end(), begin, last);
+        h_max = std::max(h_max, *last);
+    }
+    auto mid = sample.begin() + std::ptrdiff_t(sample.size() / 2);
+    std::nth_element(sample.begin(), mid, sample.end());
+    return {*mid, h_max};
 }
 
 } // namespace particula::sph::distributed

@@ -40,25 +40,30 @@ std::size_t unpack_all(engine::Particles<D> &p, ColumnMask mask, const Received 
 
 template <int D, class K>
 bool Solver<D, K>::needs_rebuild() {
-    if (!m_merged || !(m_skin > 0)) return true;
     // The bounds of the Verlet lists (the engine rebuilds them past a quarter of the skin,
-    // from the same displacements) and of the halo's margin for the growth of h.
-    std::array<Real, 2> most{0, 0};
-    for (std::size_t k = 0; k < m_own; ++k) {
+    // from the same displacements) and of the halo's margin for the growth of h; and, in the
+    // same reduction, the work of the last step for the balance.
+    std::array<Real, 4> most{0, 0, 0, 0};
+    const bool kept = m_merged && m_skin > 0;
+    for (std::size_t k = 0; kept && k < m_own; ++k) {
         const std::size_t i = m_own_slot[k];
         most[0] = std::max(most[0], norm2(m_box.separation(m_p.x[i], m_x_ref[k])));
         most[1] = std::max(most[1], m_p.h[i] / m_h_sent[k]);
     }
-    max_all_n(most.data(), 2);
+    std::uint64_t mine = 0;
+    for (std::size_t k = 0; k < m_own; ++k) mine += m_work[k];
+    most[2] = most[3] = Real(mine);
+    most = max_and_sum_all(most);
+    m_work_most = std::uint64_t(most[2]);
+    m_work_total = std::uint64_t(most[3]);
+    if (!kept) return true;
     m_disp = std::sqrt(most[0]);
     return 4 * m_disp > m_skin || most[1] > Real(1.1);
 }
 
 template <int D, class K>
 void Solver<D, K>::measure_balance(bool may_rebalance) {
-    std::uint64_t mine = 0;
-    for (std::size_t k = 0; k < m_own; ++k) mine += m_work[k];
-    const std::uint64_t total = sum_all(mine), most = max_all_u(mine);
+    const std::uint64_t total = m_work_total, most = m_work_most;
     const int ranks = world_size();
     m_imbalance = total > 0 ? Real(most) * Real(ranks) / Real(total) : 1;
     if (!may_rebalance || ranks == 1 || !(m_imbalance > m_set.rebalance_imbalance)) return;
@@ -106,15 +111,25 @@ void Solver<D, K>::receive_halo(Real search_h, Real widen, Real h_cell) {
     m_reach =
         support * std::min(search_h, m_margin * engine::gather_factor * engine::max_h(m_p, m_own)) +
         m_skin;
-    const auto regions = all_regions(region_of(m_p.x, m_own, m_reach));
+    const Region<D> mine = region_of(m_p.x, m_own, m_reach);
+    const auto regions = all_regions(mine);
     const auto ranks = std::size_t(world_size()), me = std::size_t(world_rank());
     m_sent.assign(ranks, {});
     m_h_sent.assign(m_p.h.begin(), m_p.h.begin() + std::ptrdiff_t(m_own));
     m_x_ref.assign(m_p.x.begin(), m_p.x.begin() + std::ptrdiff_t(m_own));
+    // The neighbouring ranks, listed once: those whose region lies within the larger reach of
+    // this rank's box (no particle of it is nearer to another region than the box is).
+    const Real most_reach = m_margin * support * engine::max_h(m_p, m_own) + m_skin;
+    std::vector<std::size_t> near;
+    for (std::size_t r = 0; r < ranks; ++r) {
+        const Real reach = Real(1.02) * std::max(regions[r].reach, most_reach);
+        if (r != me && regions[r].occupied != 0 && mine.occupied != 0 &&
+            distance2(mine, regions[r], m_box) < reach * reach)
+            near.push_back(r);
+    }
     for (std::size_t i = 0; i < m_own; ++i) {
         const Real own_reach = m_margin * support * m_p.h[i] + m_skin;
-        for (std::size_t r = 0; r < ranks; ++r) {
-            if (r == me || regions[r].occupied == 0) continue;
+        for (const std::size_t r : near) {
             // A little wider than needed: a particle too many changes no sum.
             const Real reach = Real(1.01) * std::max(regions[r].reach, own_reach);
             if (distance2(m_p.x[i], regions[r], m_box) < reach * reach) m_sent[r].push_back(i);
@@ -130,6 +145,9 @@ void Solver<D, K>::receive_halo(Real search_h, Real widen, Real h_cell) {
     ++m_comm.halo_rounds;
     const Received &got = m_exchange.run();
     const std::size_t halo = got.offset.back() / record_bytes(m_p, mask);
+    m_halo_from.resize(ranks);
+    for (std::size_t r = 0; r < ranks; ++r)
+        m_halo_from[r] = (got.offset[r + 1] - got.offset[r]) / record_bytes(m_p, mask);
     m_n = m_own + halo;
     resize_columns(m_p, columns_with(m_p, engine::sorted), m_n);
     detail::unpack_all(m_p, mask, got, [&](std::size_t m) { return m_own + m; });
@@ -173,7 +191,11 @@ void Solver<D, K>::refresh_halo(ColumnMask mask) {
     for (std::size_t r = 0; r < ranks; ++r)
         if (!m_sent[r].empty()) pack(m_p, mask, m_sent[r], slot, send[r]);
     m_comm.bytes_sent += m_exchange.bytes();
-    const Received &got = m_exchange.run();
+    // The same particles as at the rebuild come from each rank: the counts are known.
+    const std::size_t record = record_bytes(m_p, mask);
+    m_refresh_bytes.resize(ranks);
+    for (std::size_t r = 0; r < ranks; ++r) m_refresh_bytes[r] = int(m_halo_from[r] * record);
+    const Received &got = m_exchange.run(&m_refresh_bytes);
     detail::unpack_all(m_p, mask, got, [&](std::size_t m) { return m_halo_slot[m]; });
 }
 

@@ -41,6 +41,7 @@ void Solver<D, K>::save_state(io::StateWriter &w) const {
     w.array("mpi.sent", sent);
     w.array("mpi.own_slot", m_own_slot);
     w.array("mpi.halo_slot", m_halo_slot);
+    w.array("mpi.halo_from", m_halo_from);
     w.array("mpi.h_sent", m_h_sent);
     w.array("mpi.x_ref", m_x_ref);
     w.value("mpi.reals", std::array<Real, 8>{m_reach, m_margin, m_skin, m_disp, m_t, m_dt_next,
@@ -90,6 +91,7 @@ void Solver<D, K>::load_state(io::StateReader &r) {
     }
     r.array_into("mpi.own_slot", m_own_slot);
     r.array_into("mpi.halo_slot", m_halo_slot);
+    r.array_into("mpi.halo_from", m_halo_from);
     r.array_into("mpi.h_sent", m_h_sent);
     r.array_into("mpi.x_ref", m_x_ref);
     const auto reals = r.value<std::array<Real, 8>>("mpi.reals");
