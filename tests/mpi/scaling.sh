@@ -17,8 +17,7 @@ trap 'rm -rf "$tmp"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 python=/usr/bin/python3
 per_step() { # run dir -> seconds per step between the first and the last diagnostics row (a row
-  # every step), so that neither the set-up nor the output and the final checkpoint count (a
-  # distributed run writes no checkpoint)
+  # every step), so that neither the set-up nor the output and the final checkpoint count
   "$python" - "$1/diagnostics.csv" <<'PY'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
