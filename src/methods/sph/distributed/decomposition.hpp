@@ -55,6 +55,14 @@ public:
         return int(it - (m_split.begin() + 1));
     }
     std::size_t rebalances() const { return m_rebalances; }
+    /// Rank r's keys are [first_key(r), end_key(r)).
+    std::uint64_t first_key(int r) const {
+        return std::size_t(r) + 1 < m_split.size() ? m_split[std::size_t(r)] : 0;
+    }
+    std::uint64_t end_key(int r) const {
+        return std::size_t(r) + 1 < m_split.size() ? m_split[std::size_t(r) + 1]
+                                                   : ~std::uint64_t(0);
+    }
 
     /// New cuts from the keys of this rank's particles and their work (collective): the work
     /// is summed in 2^16 buckets of the curve over all ranks, and rank r's range starts at the

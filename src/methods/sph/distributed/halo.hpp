@@ -1,8 +1,9 @@
 #pragma once
-// Which particles a rank needs from the others: each rank's region is the bounding box of its
-// particles with a reach (the largest gather radius of its density loop); a particle goes to
-// every other rank whose region it lies within the larger of that reach and its own kernel
-// support, the nearest periodic image counting on periodic axes.  Mirror particles at walls
+// Which particles a rank needs from the others: each rank's region is a few boxes, the
+// bounding boxes of its particles in the Morton cells of its key range (cell_boxes.hpp), each
+// with a reach (the largest gather radius of its density loop there); a particle goes to every
+// other rank one of whose boxes it lies within the larger of that box's reach and its own
+// kernel support, the nearest periodic image counting on periodic axes.  Mirror particles at walls
 // are made by each rank from its particles and halo (a mirror image is never nearer to a
 // particle than its source on the same side of the wall), so walls need nothing more.
 #include <algorithm>
@@ -23,33 +24,40 @@ template <int D>
 struct Region {
     Vec<D> lo{}, hi{};
     Real reach = 0;
-    Real occupied = 0; ///< 1 when the rank holds particles, else 0
+    Real occupied = 0; ///< 1 when it holds particles, else 0
 };
 
-/// The bounding box of x[0, n) with the reach.
+/// Every rank's regions (collective): its count, then the regions themselves.
 template <int D>
-Region<D> region_of(const std::vector<Vec<D>> &x, std::size_t n, Real reach) {
-    Region<D> r;
-    r.reach = reach;
-    if (n == 0) return r;
-    r.occupied = 1;
-    r.lo = r.hi = x[0];
-    for (std::size_t i = 1; i < n; ++i)
-        for (int a = 0; a < D; ++a) {
-            r.lo[a] = std::min(r.lo[a], x[i][a]);
-            r.hi[a] = std::max(r.hi[a], x[i][a]);
-        }
-    return r;
+std::vector<std::vector<Region<D>>> all_regions(const std::vector<Region<D>> &mine) {
+    static_assert(sizeof(Region<D>) == (2 * D + 2) * sizeof(Real));
+    const auto ranks = static_cast<std::size_t>(world_size());
+    const int bytes = int(sizeof(Region<D>));
+    std::vector<int> count(ranks), offset(ranks + 1, 0);
+    const int n = int(mine.size()) * bytes;
+    MPI_Allgather(&n, 1, MPI_INT, count.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    for (std::size_t r = 0; r < ranks; ++r) offset[r + 1] = offset[r] + count[r];
+    std::vector<Region<D>> flat(std::size_t(offset[ranks] / bytes));
+    MPI_Allgatherv(mine.data(), n, MPI_BYTE, flat.data(), count.data(), offset.data(), MPI_BYTE,
+                   MPI_COMM_WORLD);
+    std::vector<std::vector<Region<D>>> all(ranks);
+    for (std::size_t r = 0; r < ranks; ++r)
+        all[r].assign(flat.begin() + offset[r] / bytes, flat.begin() + offset[r + 1] / bytes);
+    return all;
 }
 
-/// Every rank's region (collective).
+/// The box enclosing regions (none empty), with their largest reach.
 template <int D>
-std::vector<Region<D>> all_regions(const Region<D> &mine) {
-    static_assert(sizeof(Region<D>) == (2 * D + 2) * sizeof(Real));
-    std::vector<Region<D>> all(static_cast<std::size_t>(world_size()));
-    MPI_Allgather(&mine, int(sizeof(Region<D>)), MPI_BYTE, all.data(), int(sizeof(Region<D>)),
-                  MPI_BYTE, MPI_COMM_WORLD);
-    return all;
+Region<D> enclosing(const std::vector<Region<D>> &regions) {
+    Region<D> e = regions.front();
+    for (const Region<D> &b : regions) {
+        for (int a = 0; a < D; ++a) {
+            e.lo[a] = std::min(e.lo[a], b.lo[a]);
+            e.hi[a] = std::max(e.hi[a], b.hi[a]);
+        }
+        e.reach = std::max(e.reach, b.reach);
+    }
+    return e;
 }
 
 /// Squared distance from x to the region's box, through the nearest image on periodic axes.

@@ -33,6 +33,7 @@
 #include <mpi.h>
 #include <omp.h>
 
+#include "distributed/cell_boxes.hpp"
 #include "distributed/columns.hpp"
 #include "distributed/comm.hpp"
 #include "distributed/decomposition.hpp"
@@ -66,6 +67,8 @@ template <int D, class K>
 class Solver {
 public:
     using Grid = neighbours::CellList<D>;
+    /// Morton cells a rank's region is made of (cell_boxes.hpp).
+    static constexpr std::size_t cells_per_rank = 32;
 
     Solver(InitialData<D> init, const Settings &settings);
 
@@ -138,13 +141,13 @@ private:
     // where its particles and the received ones went in the merged order, the reaches.
     std::vector<std::vector<std::size_t>> m_sent;
     std::vector<std::size_t> m_own_slot, m_halo_slot;
-    std::vector<Real> m_h_sent;  ///< h of this rank's particles when the halo was chosen
-    std::vector<Vec<D>> m_x_ref; ///< their positions then
-    Real m_reach = 0;            ///< this rank's density reach (with the skin)
-    Real m_margin = 1;           ///< growth of h the halo allows for
-    Real m_skin = 0;             ///< the Verlet skin of the last rebuild (0: no lists)
-    Real m_disp = 0;             ///< largest displacement since, over all ranks
-    bool m_merged = false;       ///< the halo is in the arrays
+    std::vector<Real> m_h_sent;   ///< h of this rank's particles when the halo was chosen
+    std::vector<Vec<D>> m_x_ref;  ///< their positions then
+    std::vector<Real> m_reach_of; ///< density reach (with the skin) of each particle's box
+    Real m_margin = 1;            ///< growth of h the halo allows for
+    Real m_skin = 0;              ///< the Verlet skin of the last rebuild (0: no lists)
+    Real m_disp = 0;              ///< largest displacement since, over all ranks
+    bool m_merged = false;        ///< the halo is in the arrays
     Real m_t = 0;
     Real m_dt_next = 0;
     long m_step = 0;

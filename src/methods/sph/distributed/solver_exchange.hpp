@@ -103,21 +103,37 @@ void Solver<D, K>::receive_halo(Real search_h, Real widen, Real h_cell) {
     // Between rebuilds a particle and its neighbours close in by up to half the skin.
     m_skin = m_set.verlet_skin * support * h_cell;
     m_disp = 0;
-    m_reach =
-        support * std::min(search_h, m_margin * engine::gather_factor * engine::max_h(m_p, m_own)) +
-        m_skin;
-    const auto regions = all_regions(region_of(m_p.x, m_own, m_reach));
-    const auto ranks = std::size_t(world_size()), me = std::size_t(world_rank());
+    // Each particle's gather radius for this halo; the reach of each of this rank's boxes is
+    // the largest of its particles'.
+    std::vector<Real> radius(m_own);
+    for (std::size_t i = 0; i < m_own; ++i)
+        radius[i] =
+            support * std::min(search_h, m_margin * engine::gather_factor * m_p.h[i]) + m_skin;
+    const int me_rank = world_rank();
+    std::vector<std::size_t> cell;
+    const auto mine = cell_boxes<D>(m_p.x, radius, m_own, m_box, m_dec.first_key(me_rank),
+                                    m_dec.end_key(me_rank), cells_per_rank, &cell);
+    m_reach_of.resize(m_own);
+    for (std::size_t i = 0; i < m_own; ++i) m_reach_of[i] = mine[cell[i]].reach;
+    const auto regions = all_regions(mine);
+    const auto ranks = std::size_t(world_size()), me = std::size_t(me_rank);
+    // Each rank's boxes together, to pass over the ranks out of reach at once.
+    std::vector<Region<D>> hull(ranks);
+    for (std::size_t r = 0; r < ranks; ++r)
+        if (!regions[r].empty()) hull[r] = enclosing(regions[r]);
     m_sent.assign(ranks, {});
     m_h_sent.assign(m_p.h.begin(), m_p.h.begin() + std::ptrdiff_t(m_own));
     m_x_ref.assign(m_p.x.begin(), m_p.x.begin() + std::ptrdiff_t(m_own));
     for (std::size_t i = 0; i < m_own; ++i) {
         const Real own_reach = m_margin * support * m_p.h[i] + m_skin;
+        // A little wider than needed: a particle too many changes no sum.
+        auto near = [&](const Region<D> &b) {
+            const Real reach = Real(1.01) * std::max(b.reach, own_reach);
+            return distance2(m_p.x[i], b, m_box) < reach * reach;
+        };
         for (std::size_t r = 0; r < ranks; ++r) {
-            if (r == me || regions[r].occupied == 0) continue;
-            // A little wider than needed: a particle too many changes no sum.
-            const Real reach = Real(1.01) * std::max(regions[r].reach, own_reach);
-            if (distance2(m_p.x[i], regions[r], m_box) < reach * reach) m_sent[r].push_back(i);
+            if (r == me || hull[r].occupied == 0 || !near(hull[r])) continue;
+            if (std::any_of(regions[r].begin(), regions[r].end(), near)) m_sent[r].push_back(i);
         }
     }
     const ColumnMask mask = column_bit(m_p, m_p.x) | column_bit(m_p, m_p.v) |
@@ -156,10 +172,10 @@ void Solver<D, K>::receive_halo(Real search_h, Real widen, Real h_cell) {
 template <int D, class K>
 bool Solver<D, K>::halo_covered() const {
     // Every particle within a gather of one of this rank's particles was, at the rebuild,
-    // within that gather plus twice the displacement since of the region.
+    // within that gather plus twice the displacement since of the particle's box.
     for (std::size_t k = 0; k < m_own; ++k) {
         const std::size_t i = m_own_slot[k];
-        if (m_cache.kept_radius(i) + 2 * m_disp > m_reach) return false;
+        if (m_cache.kept_radius(i) + 2 * m_disp > m_reach_of[k]) return false;
         if (m_p.h[i] > m_margin * m_h_sent[k]) return false;
     }
     return true;
