@@ -364,7 +364,7 @@ Quality quality(const Particles<D> &p, const std::vector<int> &part, int parts,
     if (!key_lo) return q;
     // The same test against the boxes of each part's Morton cells (at most 32 per part), each
     // with its own reach.
-    std::vector<std::vector<particula::sph::distributed::CellBox<D>>> cells(
+    std::vector<std::vector<particula::sph::distributed::Region<D>>> cells(
         static_cast<std::size_t>(parts));
     for (int r = 0; r < parts; ++r) {
         std::vector<Vec<D>> mine;
