@@ -34,6 +34,7 @@
 #include <mpi.h>
 #include <omp.h>
 
+#include "distributed/cell_boxes.hpp"
 #include "distributed/columns.hpp"
 #include "distributed/comm.hpp"
 #include "distributed/decomposition.hpp"
@@ -69,6 +70,8 @@ template <int D, class K>
 class Solver {
 public:
     using Grid = neighbours::CellList<D>;
+    /// Morton cells a rank's region is made of (cell_boxes.hpp).
+    static constexpr std::size_t cells_per_rank = 32;
 
     Solver(InitialData<D> init, const Settings &settings);
 
@@ -156,7 +159,7 @@ private:
     std::vector<int> m_refresh_bytes;     ///< what a refresh receives from each rank
     std::vector<Real> m_h_sent;           ///< h of this rank's particles when the halo was chosen
     std::vector<Vec<D>> m_x_ref;          ///< their positions then
-    Real m_reach = 0;                     ///< this rank's density reach (with the skin)
+    std::vector<Real> m_reach_of;         ///< density reach (with the skin) of each one's box
     Real m_margin = 1;                    ///< growth of h the halo allows for
     Real m_skin = 0;                      ///< the Verlet skin of the last rebuild (0: no lists)
     Real m_disp = 0;                      ///< largest displacement since, over all ranks

@@ -45,8 +45,9 @@ void Solver<D, K>::save_state(io::StateWriter &w) const {
     w.array("mpi.halo_from", m_halo_from);
     w.array("mpi.h_sent", m_h_sent);
     w.array("mpi.x_ref", m_x_ref);
-    w.value("mpi.reals", std::array<Real, 8>{m_reach, m_margin, m_skin, m_disp, m_t, m_dt_next,
-                                             m_h_fixed, m_imbalance});
+    w.array("mpi.reach_of", m_reach_of);
+    w.value("mpi.reals",
+            std::array<Real, 7>{m_margin, m_skin, m_disp, m_t, m_dt_next, m_h_fixed, m_imbalance});
     w.value("mpi.flags", std::array<bool, 2>{m_merged, m_rho_evolved});
     w.value("sph.step", m_step);
     w.value("mpi.step_stats", m_stats);
@@ -95,15 +96,15 @@ void Solver<D, K>::load_state(io::StateReader &r) {
     r.array_into("mpi.halo_from", m_halo_from);
     r.array_into("mpi.h_sent", m_h_sent);
     r.array_into("mpi.x_ref", m_x_ref);
-    const auto reals = r.value<std::array<Real, 8>>("mpi.reals");
-    m_reach = reals[0];
-    m_margin = reals[1];
-    m_skin = reals[2];
-    m_disp = reals[3];
-    m_t = reals[4];
-    m_dt_next = reals[5];
-    m_h_fixed = reals[6];
-    m_imbalance = reals[7];
+    r.array_into("mpi.reach_of", m_reach_of);
+    const auto reals = r.value<std::array<Real, 7>>("mpi.reals");
+    m_margin = reals[0];
+    m_skin = reals[1];
+    m_disp = reals[2];
+    m_t = reals[3];
+    m_dt_next = reals[4];
+    m_h_fixed = reals[5];
+    m_imbalance = reals[6];
     const auto flags = r.value<std::array<bool, 2>>("mpi.flags");
     m_merged = flags[0];
     m_rho_evolved = flags[1];
