@@ -58,6 +58,10 @@ Settings read_settings(io::KeyReader &in, kernels::KernelKind &kernel) {
         in.fail("sph.limiter", fmt::format("give 0 (no limiter) or a power of two of at least 2, "
                                            "not {}",
                                            s.limiter));
+    s.limiter_jump = in.real("sph.limiter_jump");
+    if (s.limiter_jump > 0 && !(s.limiter_jump > 1))
+        in.fail("sph.limiter_jump",
+                fmt::format("give 0 (off) or a pressure ratio above 1, not {}", s.limiter_jump));
     s.sort_every = int(in.integer("sph.sort_every"));
     s.verlet_skin = in.real("sph.verlet_skin");
     s.rebalance_imbalance = in.real("mpi.rebalance_imbalance");

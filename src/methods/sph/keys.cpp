@@ -195,6 +195,10 @@ std::vector<Key> settings_keys() {
             .doc("individual steps: largest ratio of neighbours' steps, a power of two (0: "
                  "no limiter; kept, unused, with global steps)")
             .used_when("sph.density", {"summation"}),
+        Key::real("sph.limiter_jump", d.limiter_jump, Bounds::at_least(0))
+            .doc("individual steps: a particle beside a neighbour whose pressure is more than "
+                 "this factor above its own takes that neighbour's bin (0: off)")
+            .used_when("sph.density", {"summation"}),
         Key::integer("sph.sort_every", d.sort_every, Bounds::between(0, 1000000))
             .doc("re-sort particles by cell every this many steps (0: never)"),
         Key::real("sph.verlet_skin", d.verlet_skin, Bounds::between(0, 1))

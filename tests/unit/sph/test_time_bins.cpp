@@ -175,12 +175,43 @@ TEST(SphTimeBins, SedovBlastWrongWithoutTheLimiter) {
     EXPECT_LT(r.peak_rho, 2.0);
 }
 
+/// The relative energy change of 3D Sedov at 24^3 to t = 0.001 (the first phase of the
+/// blast, where the energy leaves the hot particles) with the given steps.
+Real early_blast_energy_change(const Settings &s) {
+    auto sim = sedov<3>(24, s);
+    const Real e0 = total_energy(sim);
+    while (sim.time() < 0.001) sim.step(0.001);
+    return (total_energy(sim) - e0) / e0;
+}
+
+TEST(SphTimeBins, PressureJumpLimiterKeepsTheEnergyOfTheBlast) {
+    // With the limiter factor 2 alone the particles beside the hot ones step twice as long as
+    // them while their heating rises: a kick-drift-kick takes that rise at both ends of the
+    // long step, and their thermal energy gains what the global step, which halves their
+    // step, does not.  With sph.limiter_jump they step with the neighbour whose pressure is
+    // more than twice theirs: the energy change is then within the global step's own
+    // leapfrog error (twice it, for the other particles' longer steps).
+    const Real global = early_blast_energy_change(blast_settings(TimeSteps::global));
+    Settings s = blast_settings(TimeSteps::individual);
+    s.limiter = 2;
+    const Real plain = early_blast_energy_change(s);
+    s.limiter_jump = 2;
+    const Real jump = early_blast_energy_change(s);
+    fmt::print("sedov 3D 24^3 to t = 0.001: energy change global {:.2e}, limiter 2 {:.2e}, "
+               "with the pressure jump {:.2e}\n",
+               global, plain, jump);
+    EXPECT_LT(std::abs(jump), 2 * std::abs(global));
+    EXPECT_GT(std::abs(plain), 4 * std::abs(jump));
+}
+
 TEST(SphTimeBins, ResultsIndependentOfThreadCount) {
     // 16^3: the block's first and last steps have every particle active and take two threads
     // in the pair loops; the limiter and the wake-ups are serial loops in particle order.
     auto run = [](int threads) {
         omp_set_num_threads(threads);
-        auto sim = sedov<3>(16, blast_settings(TimeSteps::individual));
+        Settings s = blast_settings(TimeSteps::individual);
+        s.limiter_jump = 2;
+        auto sim = sedov<3>(16, s);
         while (sim.time() < 0.01) sim.step(0.01);
         return std::vector<Vec<3>>(sim.x().begin(), sim.x().end());
     };

@@ -75,6 +75,10 @@ struct Settings {
     /// Individual steps: no particle's step more than this factor (a power of two) above a
     /// neighbour's (Saitoh & Makino 2009); 0 turns the limiter off.
     int limiter = 4;
+    /// Individual steps: a particle beside a neighbour whose pressure is more than this factor
+    /// above its own takes at least that neighbour's bin (the limiter's factor 1 across
+    /// shocks); 0 turns it off.
+    Real limiter_jump = 0;
     /// Re-sort particles by cell every this many steps (memory locality); 0 never.
     int sort_every = 16;
     /// Skin of the density loop's Verlet lists, in kernel supports at the median h; 0 queries

@@ -190,6 +190,13 @@ private:
         return particle_time_step<D>(m_set, p.h[i], p.vsig[i], p.a[i]);
     }
 
+    /// The limiter's spread between particle i and its neighbour j: none where j's pressure
+    /// is more than sph.limiter_jump times i's (a shock reaching i: i steps with j, so that
+    /// the rise of its forces and heating is not taken in a step twice as long).
+    int spread(const Particles<D> &p, std::size_t i, std::size_t j) const {
+        return m_set.limiter_jump > 0 && p.p[j] > m_set.limiter_jump * p.p[i] ? 0 : m_spread;
+    }
+
     /// The smallest bin whose step is within dt (the last bin if none is).
     int bin_of(Real dt) const {
         int b = 0;
@@ -236,7 +243,7 @@ private:
         bool raised = false;
         for (const std::size_t i : m_active) {
             int b = m_want[i];
-            neighbours(i, [&](std::size_t j) { b = std::max(b, p.bin[j] - m_spread); });
+            neighbours(i, [&](std::size_t j) { b = std::max(b, p.bin[j] - spread(p, i, j)); });
             raised = raised || b > m_want[i];
             m_want[i] = b;
         }
@@ -253,8 +260,8 @@ private:
         m_raise.resize(n, -1);
         m_raised.clear();
         for (const std::size_t i : m_active) {
-            const int b = p.bin[i] - m_spread;
             neighbours(i, [&](std::size_t j) {
+                const int b = p.bin[i] - spread(p, j, i);
                 if (p.active[j] || p.bin[j] >= b) return;
                 if (m_raise[j] < 0) m_raised.push_back(std::uint32_t(j));
                 m_raise[j] = std::max(m_raise[j], b);
