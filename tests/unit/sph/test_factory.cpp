@@ -162,6 +162,10 @@ TEST(SphFactory, TimeStepKeys) {
         EXPECT_THROW(make(sod_text, {"sph.time_steps=\"individual\"", limiter}), InputError)
             << limiter;
     EXPECT_THROW(make(sod_text, {"sph.time_steps=\"individual\"", "sph.time_bins=0"}), InputError);
+    // The pressure ratio across which the limiter's factor is 1: 0 (off) or above 1.
+    EXPECT_NO_THROW(make(sod_text, {"sph.time_steps=\"individual\"", "sph.limiter_jump=2"}));
+    for (const char *jump : {"sph.limiter_jump=0.5", "sph.limiter_jump=1", "sph.limiter_jump=-2"})
+        EXPECT_THROW(make(sod_text, {"sph.time_steps=\"individual\"", jump}), InputError) << jump;
     EXPECT_THROW(make(sod_text, {"sph.time_steps=\"sometimes\""}), InputError);
 }
 
