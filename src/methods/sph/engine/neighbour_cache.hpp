@@ -329,7 +329,10 @@ public:
         m_fn_count[i] = std::uint32_t(count);
         list.insert(list.end(), j, j + count);
     }
+    /// Empty for a particle no force loop has kept (beyond the arrays of the last one: a
+    /// distributed run's walk after its halo grew, with a loaded checkpoint's lists).
     std::span<const std::uint32_t> force_neighbours(std::size_t i) const {
+        if (i >= m_fn_thread.size() || m_fn_thread[i] >= m_fn.size()) return {};
         return {m_fn[m_fn_thread[i]].data() + m_fn_begin[i], m_fn_count[i]};
     }
     /// Checkpoints: the force neighbours of the particles of the last walk (a new block's
