@@ -175,30 +175,31 @@ int main(int argc, char **argv) {
         return 3;
     } catch (const IoError &e) {
         // An output that cannot be written (a full disk, a directory made unwritable during the
-        // run): the files written before are complete, none is left half written.
+        // run): the files written before are complete, none is left half written.  Rank 0
+        // writes alone: the other ranks are stopped too.
         fmt::print(stderr, "particula: error: {}\n", e.what());
-        return 4;
+        return parallel::stop_all(4);
     } catch (const Error &e) {
         fmt::print(stderr, "particula: error: {}\n", e.what());
-        return 1;
+        return parallel::stop_all(1);
     } catch (const std::filesystem::filesystem_error &e) {
         // A path the system refuses (a name longer than NAME_MAX, a path beyond PATH_MAX, a
         // directory that cannot be listed): the input names it.
         fmt::print(stderr, "particula: error: {}: {}\n", e.path1().string(), e.code().message());
-        return 2;
+        return parallel::stop_all(2);
     } catch (const std::system_error &e) {
         // A message that could not be printed: its reader went away (SIGPIPE, see above).
-        if (g_interrupt.signal.load() == SIGPIPE) return 128 + SIGPIPE;
+        if (g_interrupt.signal.load() == SIGPIPE) return parallel::stop_all(128 + SIGPIPE);
         fmt::print(stderr, "particula: error: {}\n", e.what());
-        return 1;
+        return parallel::stop_all(1);
     } catch (const std::bad_alloc &) {
         fmt::print(stderr, "particula: error: not enough memory for this case (make it smaller, "
                            "e.g. particles.count)\n");
-        return 2;
+        return parallel::stop_all(2);
     } catch (const std::length_error &e) {
         fmt::print(stderr, "particula: error: a size derived from the case is too large ({})\n",
                    e.what());
-        return 2;
+        return parallel::stop_all(2);
     }
     return 0;
 }

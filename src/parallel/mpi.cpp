@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <initializer_list>
 
@@ -52,6 +53,17 @@ Session::~Session() {
 }
 
 bool active() { return g_active; }
+
+int stop_all(int code) {
+#ifdef PARTICULA_HAS_MPI
+    if (g_active && g_size > 1) {
+        std::fflush(stdout);
+        std::fflush(stderr);
+        MPI_Abort(MPI_COMM_WORLD, code);
+    }
+#endif
+    return code;
+}
 int rank() { return g_rank; }
 int size() { return g_size; }
 

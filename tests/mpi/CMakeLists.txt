@@ -31,3 +31,6 @@ particula_mpi_resume_test(sod sod --set particles.count=200 --set time.end=0.1 -
 particula_mpi_resume_test(kelvin_helmholtz_2d kelvin_helmholtz_2d --set particles.count=24 --set time.end=0.1 --set "output.times=[0.05]" --set output.csv=false)
 add_test(NAME mpi.physical_check COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_physical_check.sh" $<TARGET_FILE:particula>)
 set_tests_properties(mpi.physical_check PROPERTIES LABELS mpi ENVIRONMENT "${mpi_env}" TIMEOUT 120)
+# An error of rank 0 alone (its disk full) ends every rank with the serial program's status.
+add_test(NAME mpi.disk_full COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_disk_full.sh" $<TARGET_FILE:particula>)
+set_tests_properties(mpi.disk_full PROPERTIES LABELS mpi ENVIRONMENT "${mpi_env}" TIMEOUT 120)

@@ -34,6 +34,11 @@ int size();
 bool any(bool flag);
 /// The bitwise or of `bits` over the ranks (the bits themselves when not active); collective.
 unsigned any_bits(unsigned bits);
+/// Ends the run on every rank after an error that this rank may have met alone (a file rank 0
+/// could not write, memory one rank could not get): with more than one rank the others would
+/// wait for it in their next collective, so all are stopped (MPI_Abort with `code`, which the
+/// launcher returns).  Returns `code` when the run is not distributed over several ranks.
+int stop_all(int code);
 /// Every rank's `bytes` on rank 0, in rank order (empty elsewhere; `{bytes}` when not
 /// active); collective.  Any size: sent in pieces of at most 1 GiB.
 std::vector<std::string> gather_to_root(const std::string &bytes);
