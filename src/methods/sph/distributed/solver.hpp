@@ -303,7 +303,7 @@ void Solver<D, K>::set_h() {
     for (std::size_t k = 0; k < m_own; ++k) {
         const std::size_t i = own(k);
         m_p.h[i] =
-            fixed ? m_h_fixed : m_set.eta * std::pow(m_p.m[i] / m_p.rho[i], Real(1) / Real(D));
+            engine::h_of_density(fixed, m_h_fixed, m_set.eta, m_p.m[i], m_p.rho[i], m_p.h[i], D);
     }
 }
 

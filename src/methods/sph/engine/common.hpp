@@ -36,6 +36,17 @@ inline int light_loop_threads(std::size_t n) { return loop_threads(n, light_per_
 /// particle at or above the median finds its force neighbours among its density candidates.
 inline constexpr Real gather_factor = 1.05;
 
+/// h = eta (m / rho)^(1/D) of a density not summed (the continuity equation's) or the fixed h.
+/// A density that is not positive and finite (a step too large for the continuity equation)
+/// keeps the particle's h: the neighbour searches stay bounded, and the step's physical check
+/// then stops the run naming the particle and its density.
+inline Real h_of_density(bool fixed, Real h_fixed, Real eta, Real m, Real rho, Real h_now,
+                         int dimension) {
+    if (fixed) return h_fixed;
+    if (!(rho > 0) || !std::isfinite(rho)) return h_now;
+    return eta * std::pow(m / rho, Real(1) / Real(dimension));
+}
+
 /// How the density loop finds rho and h: the h-rho solve with the summation density; the
 /// summation at given h (one fixed h); or given h with drho/dt of the continuity equation
 /// (rho is then the evolved one, left as it is).

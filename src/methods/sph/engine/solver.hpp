@@ -327,7 +327,7 @@ void Solver<D, K, S>::set_h() {
     const bool fixed = m_set.smoothing == SmoothingLength::fixed;
     for (std::size_t i = 0; i < m_n; ++i)
         m_p.h[i] =
-            fixed ? m_h_fixed : m_set.eta * std::pow(m_p.m[i] / m_p.rho[i], Real(1) / Real(D));
+            engine::h_of_density(fixed, m_h_fixed, m_set.eta, m_p.m[i], m_p.rho[i], m_p.h[i], D);
 }
 
 template <int D, class K, class S>
