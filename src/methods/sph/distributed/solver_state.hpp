@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "distributed/solver.hpp"
+#include "engine/particles_state.hpp"
 #include "particula/io/state.hpp"
 
 namespace particula::sph::distributed {
@@ -22,10 +23,7 @@ namespace particula::sph::distributed {
 template <int D, class K>
 void Solver<D, K>::save_state(io::StateWriter &w) const {
     w.value("mpi.counts", std::array<std::size_t, 3>{m_total, m_own, m_n});
-    w.value("sph.columns", engine::Particles<D>::column_count);
-    std::size_t k = 0;
-    const_cast<engine::Particles<D> &>(m_p).for_each_column(
-        [&](const auto &col) { w.array(fmt::format("sph.column.{}", k++), col); });
+    engine::save_columns(w, m_p);
     m_cache.save_lists(w);
     m_cache.save_force_neighbours(w);
     w.array("mpi.computed", m_cache.computed);
@@ -60,15 +58,9 @@ void Solver<D, K>::load_state(io::StateReader &r) {
     if (counts[0] != m_total)
         throw InputError(fmt::format("sph: the checkpoint holds a run of {} particles, the case {}",
                                      counts[0], m_total));
-    const auto columns = r.value<std::size_t>("sph.columns");
-    if (columns != engine::Particles<D>::column_count)
-        throw InputError(fmt::format("sph: the checkpoint holds {} particle columns, this "
-                                     "version {}",
-                                     columns, engine::Particles<D>::column_count));
     m_own = counts[1];
     m_n = counts[2];
-    std::size_t k = 0;
-    m_p.for_each_column([&](auto &col) { r.array_into(fmt::format("sph.column.{}", k++), col); });
+    engine::load_columns(r, m_p);
     if (m_p.x.size() != m_n || m_p.id.size() != m_n || m_own > m_n)
         throw InputError("sph: the checkpoint's particle columns do not match its counts");
     m_cache.load_lists(r);

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/particles_state.hpp"
 #include "engine/solver.hpp"
 #include "particula/io/state.hpp"
 
@@ -16,10 +17,7 @@ namespace particula::sph {
 template <int D, class K, class S>
 void Solver<D, K, S>::save_state(io::StateWriter &w) const {
     w.value("sph.particles", m_n);
-    w.value("sph.columns", engine::Particles<D>::column_count);
-    std::size_t k = 0;
-    const_cast<engine::Particles<D> &>(m_p).for_each_column(
-        [&](const auto &col) { w.array(fmt::format("sph.column.{}", k++), col); });
+    engine::save_columns(w, m_p);
     m_cache.save_lists(w);
     m_cache.save_force_neighbours(w);
     w.value("sph.time", m_t);
@@ -38,14 +36,8 @@ void Solver<D, K, S>::save_state(io::StateWriter &w) const {
 template <int D, class K, class S>
 void Solver<D, K, S>::load_state(io::StateReader &r) {
     const auto n = r.value<std::size_t>("sph.particles");
-    const auto columns = r.value<std::size_t>("sph.columns");
-    if (columns != engine::Particles<D>::column_count)
-        throw InputError(fmt::format("sph: the checkpoint holds {} particle columns, this "
-                                     "version {}",
-                                     columns, engine::Particles<D>::column_count));
     m_n = n;
-    std::size_t k = 0;
-    m_p.for_each_column([&](auto &col) { r.array_into(fmt::format("sph.column.{}", k++), col); });
+    engine::load_columns(r, m_p);
     if (m_p.x.size() != m_n || m_p.id.size() != m_n)
         throw InputError("sph: the checkpoint's particle columns do not match its count");
     m_cache.load_lists(r);
